@@ -13,7 +13,7 @@ function(cdem_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
 endfunction()
 
-foreach(dir core io mesh model material interface contact fiber solver fiber_solver crack tools)
+foreach(dir core io mesh model material interface contact fiber solver fiber_solver crack report tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

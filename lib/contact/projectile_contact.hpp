@@ -10,12 +10,15 @@
 #include <cstdint>
 #include <vector>
 
+#include "contact/ogive_distance.hpp"
+
 namespace cdem {
 
 struct ContactParams {
   double tolerance = 1e-4;  ///< m: search tolerance
   double friction = 0.0;    ///< Coulomb coefficient
   double max_depth = 0.0;   ///< m: deepest penetration still pushed out (set from the mesh)
+  double beta = 0.0;        ///< s: stiffness damping of the normal contact spring (Eq. 18), ogive contact
 };
 
 class ProjectileContact {
@@ -25,12 +28,24 @@ class ProjectileContact {
   void setup(const std::vector<std::int32_t>& faces, const std::vector<std::int32_t>& slaves,
              const std::vector<double>& stiffness, const ContactParams& p);
 
+  /// The target surface as the exact ogive-nose body of a rigid projectile (ogive_distance.hpp)
+  /// instead of the faces: its tip at tip_z when the projectile node ref_node is at ref_z.
+  /// The reactions go to ref_node (a rigid body integrates the resultant of its nodes' forces).
+  void setup_ogive(const OgiveDistance& body, double tip_z, std::int32_t ref_node, double ref_z,
+                   const std::vector<std::int32_t>& slaves, const std::vector<double>& stiffness,
+                   const ContactParams& p);
+  bool ogive() const { return ogive_; }
+  /// The ogive contact: positions x0 + u, velocities v; as apply() otherwise.
+  double apply_ogive(const double* x0, const double* u, const double* v, double dt, double* f, double* fs);
+
   /// Adds the contact forces for current positions x (3 per node) and velocities v to f.
   /// fs: 3 per slave node, the friction force carried between steps. Returns
   /// the friction work and stores the contact energy.
   double apply(const double* x, const double* v, double dt, double* f, double* fs);
 
   double energy() const { return energy_; }
+  /// Work dissipated by the contact damping in the last apply_ogive(), J.
+  double damping_work() const { return damping_work_; }
   std::int64_t active() const { return active_; }
   double max_penetration() const { return max_pen_; }
   /// Sum of the contact forces on the spring nodes of the last step.
@@ -41,6 +56,12 @@ class ProjectileContact {
 
  private:
   void build_grid(const double* x);
+
+  bool ogive_ = false;
+  OgiveDistance body_;
+  double tip_z_ = 0, ref_z_ = 0, eps_axis_ = 0;
+  std::int32_t ref_node_ = -1;
+  std::vector<double> partial_;  // 4 per thread: reaction force, energy
 
   std::vector<std::int32_t> faces_, slaves_;
   std::vector<double> k_;
@@ -53,7 +74,7 @@ class ProjectileContact {
   std::vector<std::int32_t> cell_start_, cell_faces_, cell_count_;
   std::vector<std::int32_t> hit_face_;       // per slave: face in contact (-1 none)
   std::vector<double> hit_force_, hit_w_;    // per slave: force on the slave, 3 weights
-  double energy_ = 0, max_pen_ = 0;
+  double energy_ = 0, max_pen_ = 0, damping_work_ = 0;
   std::int64_t active_ = 0;
 };
 

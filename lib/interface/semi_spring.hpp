@@ -52,9 +52,17 @@ struct SpringWork {
 /// A broken pair carries no force while open but keeps accumulating its deformation (the crack
 /// width, Eq. 21); closed again (dn < 0) it is a real surface in contact: normal penalty
 /// kn (-dn) and Coulomb friction tan phi F_n, no cohesion, no tension (docs/model.md).
-inline SpringWork semi_spring_step(const SpringConsts& c, const double n[3], const double du[3],
-                                   double dt, double& fn, double fs[3], double& dn, double ds[3],
-                                   std::uint8_t& broken, double force[3]) {
+// Always inlined: in the solver's spring loop the state then stays in registers (a call costs
+// more than the kernel's arithmetic).
+#if defined(__GNUC__)
+#define CDEM_SPRING_INLINE inline __attribute__((always_inline))
+#else
+#define CDEM_SPRING_INLINE inline
+#endif
+CDEM_SPRING_INLINE SpringWork semi_spring_step(const SpringConsts& c, const double n[3],
+                                               const double du[3], double dt, double& fn,
+                                               double fs[3], double& dn, double ds[3],
+                                               std::uint8_t& broken, double force[3]) {
   const double ddn = du[0] * n[0] + du[1] * n[1] + du[2] * n[2];
   const double dds[3] = {du[0] - ddn * n[0], du[1] - ddn * n[1], du[2] - ddn * n[2]};
   dn += ddn;
@@ -67,8 +75,11 @@ inline SpringWork semi_spring_step(const SpringConsts& c, const double n[3], con
     fn -= c.kn * ddn;
     for (int i = 0; i < 3; ++i) fs[i] -= c.ks * dds[i];
     if (c.breakable) {
-      const double mag = std::sqrt(fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]);
+      const double mag2 = fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2];
       const double cap = fn * c.tan_phi + c.cohesion;
+      // |F_s| well inside the cap (the usual case) needs no square root: the margin 1e-10 is far
+      // above the rounding of sqrt and of cap^2, so the decision is the one the root would give.
+      const double mag = cap > 0 && mag2 < cap * cap * (1.0 - 1e-10) ? 0.0 : std::sqrt(mag2);
       if (-fn > 0 && -fn >= c.tension) {  // Eq. 16 (1): tensile failure (none while unloaded)
         fn = 0.0;
         fs[0] = fs[1] = fs[2] = 0.0;

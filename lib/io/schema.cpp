@@ -36,6 +36,13 @@ void write_mesh(h5::File& f, const TetMesh& m) {
   f.write(kMeshFacePart, m.face_part);
   f.set_attr("/mesh", "units", std::string("m"));
   f.set_attr("/mesh", "part_names", std::string("target,projectile"));
+  if (m.shape.ogive) {
+    f.set_attr("/mesh", "proj_shape", std::string("ogive"));
+    f.set_attr("/mesh", "proj_crh", m.shape.geometry.crh);
+    f.set_attr("/mesh", "proj_diameter", m.shape.geometry.diameter);
+    f.set_attr("/mesh", "proj_length", m.shape.geometry.length);
+    f.set_attr("/mesh", "proj_tip_z", m.shape.tip_z);
+  }
 }
 
 TetMesh read_mesh(const h5::File& f) {
@@ -63,6 +70,16 @@ TetMesh read_mesh(const h5::File& f) {
     require(i >= 0 && static_cast<std::size_t>(i) < nn, f.path() + ": face node index out of range");
   for (auto p : m.tet_part) require(p == 0 || p == 1, f.path() + ": unknown part id in /mesh/tet_part");
   for (auto t : m.face_tag) require(t >= 1 && t <= 5, f.path() + ": unknown face tag in /mesh/face_tag");
+  if (f.has_attr("/mesh", "proj_shape") && f.attr_string("/mesh", "proj_shape") == "ogive") {
+    m.shape.ogive = true;
+    m.shape.geometry.crh = f.attr_double("/mesh", "proj_crh");
+    m.shape.geometry.diameter = f.attr_double("/mesh", "proj_diameter");
+    m.shape.geometry.length = f.attr_double("/mesh", "proj_length");
+    m.shape.tip_z = f.attr_double("/mesh", "proj_tip_z");
+    require(m.shape.geometry.crh >= 0.5 && m.shape.geometry.diameter > 0 &&
+                m.shape.geometry.length > m.shape.geometry.nose_length(),
+            f.path() + ": /mesh has a projectile shape that is not a tangent ogive");
+  }
   return m;
 }
 

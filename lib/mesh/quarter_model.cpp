@@ -101,6 +101,11 @@ TetMesh generate_quarter_model(const MeshSpec& s) {
     snap_to_plane(m, target, 1, s.half_width(), tol);
   }
   if (s.projectile) snap_to_plane(m, proj, 2, s.proj_gap + s.ogive.length, tol);
+  if (s.projectile) {
+    m.shape.ogive = true;
+    m.shape.geometry = s.ogive;
+    m.shape.tip_z = s.proj_gap;
+  }
   orient_tets(m);
   canonical_order(m);
   extract_boundary(m);

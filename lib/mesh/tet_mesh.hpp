@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "mesh/ogive.hpp"
+
 namespace cdem {
 
 enum class Part : std::int32_t { Target = 0, Projectile = 1 };
@@ -19,6 +21,14 @@ enum class FaceTag : std::int32_t {
   Projectile = 5,  ///< the projectile's surface (off the symmetry planes)
 };
 
+/// The projectile's true shape when the mesher generated it (an imported mesh has none): the
+/// contact of a rigid projectile uses it instead of the facets (contact/ogive_distance.hpp).
+struct ProjectileShape {
+  bool ogive = false;  ///< true: a tangent-ogive nose on a shank, axis along z, pointing -z
+  Ogive geometry;
+  double tip_z = 0;    ///< z of the tip
+};
+
 struct TetMesh {
   std::vector<double> nodes;         ///< 3 per node (x, y, z), metres
   std::vector<std::int32_t> tets;    ///< 4 node indices per tet, positive orientation
@@ -26,6 +36,7 @@ struct TetMesh {
   std::vector<std::int32_t> faces;   ///< 3 node indices per boundary triangle
   std::vector<std::int32_t> face_tag;///< FaceTag per boundary triangle
   std::vector<std::int32_t> face_part;///< Part per boundary triangle
+  ProjectileShape shape;             ///< the projectile's generating shape, if known
 
   std::size_t num_nodes() const { return nodes.size() / 3; }
   std::size_t num_tets() const { return tets.size() / 4; }

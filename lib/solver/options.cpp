@@ -17,6 +17,12 @@ void add_run_options(CLI::App& app, RunParams& p) {
   app.add_option("--contact-tolerance", p.contact_tolerance, "Contact search tolerance, m")->capture_default_str();
   app.add_option("--contact-friction", p.contact_friction,
                  "Projectile-concrete friction coefficient")->capture_default_str();
+  app.add_option("--contact-beta", p.contact_beta,
+                 "Stiffness damping of the contact springs, s (< 0: beta / contact factor)")->capture_default_str();
+  app.add_option("--contact-surface", p.contact_surface,
+                 "Projectile contact surface: auto, faceted (mesh faces) or ogive (exact, rigid projectile)")
+      ->check(CLI::IsMember({"auto", "faceted", "ogive"}))
+      ->capture_default_str();
   app.add_option("--rest-velocity", p.rest_velocity,
                  "Stop when the projectile moves into the target slower than this, m/s")->capture_default_str();
   app.add_flag("!--no-stop-at-rest", p.stop_at_rest, "Run to the end time even after the projectile stops");

@@ -2,6 +2,7 @@
 // Run-control and numerical parameters of cdem-run. One documented set serves every case
 // (docs/model.md gives the reason for each default).
 #include <cstdint>
+#include <string>
 
 namespace cdem {
 
@@ -14,10 +15,16 @@ struct RunParams {
   double proj_beta = 0.0;         ///< stiffness damping of the (linear elastic) projectile
   double gamma_f = 0.1;           ///< shear fracture strain of Eq. 14 (docs/material.md)
   double eps_f = 0.05;            ///< volumetric tensile fracture strain of Eq. 14 (docs/material.md)
-  double erosion_strain = 0.5;    ///< element removed from the force computation beyond this strain (0: never)
+  double erosion_strain = 0.1;    ///< element removed from the force computation beyond this strain (0: never; docs/model.md)
   double contact_factor = 10.0;   ///< node-to-face penalty = factor x concrete P-modulus x node length
   double contact_tolerance = 1e-4;///< m, search tolerance of the node-to-face contact (Fig. 2b)
   double contact_friction = 0.0;  ///< Coulomb friction coefficient, projectile-concrete
+  /// Stiffness damping of the contact springs, s; < 0: beta / contact_factor, i.e. beta times
+  /// the element stiffness the penalty is inherited from (as the semi-springs: beta / spring factor).
+  double contact_beta = -1.0;
+  /// Target surface of the projectile contact: "faceted" (the mesh's faces), "ogive" (the exact
+  /// body of a rigid projectile the mesher generated), "auto" (ogive where it applies).
+  std::string contact_surface = "auto";
   bool stop_at_rest = true;       ///< stop when the projectile's centre of mass no longer moves into the target
   double rest_velocity = 0.0;     ///< m/s: "at rest" threshold on the centre of mass speed along -z
   bool rigid_projectile = false; ///< the projectile as a rigid body (translation along z only)

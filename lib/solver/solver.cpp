@@ -21,6 +21,199 @@ std::string at(const SolverState& s) {
   return buf;
 }
 
+// Surfaces per block of the spring loop: the block's buffers (about 40 kB) stay in L1/L2.
+constexpr int kSpringBlock = 128;
+constexpr int kB = 3 * kSpringBlock;  // node pairs per block: the stride of the buffers' planes
+
+/// The semi-spring kernel (semi_spring_step) on a block of np node pairs for the usual case, an
+/// intact pair that neither breaks nor slips this step, as straight-line code the compiler
+/// vectorises across pairs (an AVX2 clone where the CPU has it; no FMA, so every lane does the
+/// scalar kernel's operations in its order and the results are bit-identical to it). A pair
+/// that is broken, or that the checks of Eq. 16 cannot clear, is flagged in slow[] with its
+/// state left untouched, for semi_spring_step itself. nrm, du: 3 planes of kB (x, y, z of each
+/// pair); kc: 4 planes, kn, ks, T A, C A; fn, fs, dn, ds, br: the pairs' state (as SolverState); force: 3 per pair, out
+/// (3 planes; only for pairs not flagged); w: the spring and damping work of the pairs done here, added.
+__attribute__((target_clones("avx2", "default"))) void springs_intact(
+    int np, const double* __restrict nrm, const double* __restrict du, const double* __restrict kc,
+    double tan_phi, double a_damp, bool breakable, double* __restrict fn_, double* __restrict fs_,
+    double* __restrict dn_, double* __restrict ds_, const std::uint8_t* __restrict br,
+    std::uint8_t* __restrict slow, double* __restrict force, double* __restrict w) {
+  double ws = 0, wd = 0;
+#pragma omp simd reduction(+ : ws, wd)
+  for (int p = 0; p < np; ++p) {
+    const double n0 = nrm[p], n1 = nrm[p + kB], n2 = nrm[p + 2 * kB];
+    const double u0 = du[p], u1 = du[p + kB], u2 = du[p + 2 * kB];
+    const double kn = kc[p], ks = kc[p + kB], TA = kc[p + 2 * kB], CA = kc[p + 3 * kB];
+    const double ddn = u0 * n0 + u1 * n1 + u2 * n2;
+    const double d0 = u0 - ddn * n0, d1 = u1 - ddn * n1, d2 = u2 - ddn * n2;
+    const double fn0 = fn_[p], a0 = fs_[3 * p], a1 = fs_[3 * p + 1], a2 = fs_[3 * p + 2];
+    const double fsn = a0 * n0 + a1 * n1 + a2 * n2;
+    double f0 = a0 - fsn * n0, f1 = a1 - fsn * n1, f2 = a2 - fsn * n2;
+    const double fn = fn0 - kn * ddn;
+    f0 -= ks * d0;
+    f1 -= ks * d1;
+    f2 -= ks * d2;
+    const double mag2 = f0 * f0 + f1 * f1 + f2 * f2;
+    const double cap = fn * tan_phi + CA;
+    // semi_spring_step's tests of Eq. 16, as masks (no branches: the loop vectorises).
+    const bool tension = (-fn > 0) & (-fn >= TA);
+    const bool inside = (cap > 0) & (mag2 < cap * cap * (1.0 - 1e-10));
+    const bool sl = (br[p] != 0) | (breakable & (tension | !inside));
+    const double kd = kn * ddn;
+    const double fd0 = -a_damp * (kd * n0 + ks * d0), fd1 = -a_damp * (kd * n1 + ks * d1),
+                 fd2 = -a_damp * (kd * n2 + ks * d2);
+    const double fe0 = fn * n0 + f0, fe1 = fn * n1 + f1, fe2 = fn * n2 + f2;
+    slow[p] = sl;
+    fn_[p] = sl ? fn0 : fn;
+    fs_[3 * p] = sl ? a0 : f0;
+    fs_[3 * p + 1] = sl ? a1 : f1;
+    fs_[3 * p + 2] = sl ? a2 : f2;
+    const double dn0 = dn_[p], e0 = ds_[3 * p], e1 = ds_[3 * p + 1], e2 = ds_[3 * p + 2];
+    dn_[p] = sl ? dn0 : dn0 + ddn;
+    ds_[3 * p] = sl ? e0 : e0 + d0;
+    ds_[3 * p + 1] = sl ? e1 : e1 + d1;
+    ds_[3 * p + 2] = sl ? e2 : e2 + d2;
+    force[p] = fe0 + fd0;
+    force[p + kB] = fe1 + fd1;
+    force[p + 2 * kB] = fe2 + fd2;
+    ws += sl ? 0.0 : -(fe0 * u0 + fe1 * u1 + fe2 * u2);
+    wd += sl ? 0.0 : -(fd0 * u0 + fd1 * u1 + fd2 * u2);
+  }
+  w[0] += ws;
+  w[1] += wd;
+}
+
+// Elements per block of the element loop (the vectorised pass, then the rest one by one).
+constexpr int kElemBlock = 64;
+
+/// element_kernel on a block of concrete elements e0 .. e1 - 1 for the usual case: an element
+/// alive, not inverted, not eroded and whose trial stress mc_surely_elastic clears (elastic
+/// with the material law of Eq. 7: no principal stresses needed). Straight-line code that the
+/// compiler vectorises across elements (AVX2 clone where the CPU has it, no FMA): each lane does
+/// element_kernel's operations in its order, so the results are bit-identical to it. Any other
+/// element is flagged in slow[e - e0] with its stress untouched, for element_kernel itself.
+/// mc: the Mohr-Coulomb law (nullptr: linear elastic with ec, as element_kernel).
+__attribute__((target_clones("avx2", "default"))) void elements_elastic(
+    std::int64_t e0, std::int64_t e1, const double* __restrict x0, const double* __restrict u,
+    const double* __restrict v, const double* __restrict dm0inv, const double* __restrict v0,
+    const std::uint8_t* __restrict alive, double dt, double beta, double erode,
+    double* __restrict sig, const MohrCoulomb* mc, const double* __restrict mcs,
+    const ElasticConsts ec, double* __restrict f, std::uint8_t* __restrict slow,
+    double* __restrict w) {
+  const bool plastic = mc != nullptr;
+  const double tK = plastic ? mc->K : ec.K, tG = plastic ? mc->G : ec.G;  // the trial's moduli
+  const double tan_phi = plastic ? mc->tan_phi : 0.0;
+  const double N_phi = plastic ? mc->N_phi : 1.0, sqrt_N_phi = plastic ? mc->sqrt_N_phi : 1.0;
+  const double pc_inv_kappa = plastic ? mc->pc_inv_kappa : 0.0;
+  const double lam = ec.K - 2.0 * ec.G / 3.0, g2d = 2.0 * ec.G;
+  double wp = 0, wdmp = 0;
+#pragma omp simd reduction(+ : wp, wdmp)
+  for (std::int64_t e = e0; e < e1; ++e) {
+    const double* xe = x0 + 12 * e;
+    const double* ue = u + 12 * e;
+    const double* ve = v + 12 * e;
+    // tet_gradients of the current configuration.
+    const double X0 = xe[0] + ue[0], X1 = xe[1] + ue[1], X2 = xe[2] + ue[2];
+    const double a[3] = {(xe[3] + ue[3]) - X0, (xe[4] + ue[4]) - X1, (xe[5] + ue[5]) - X2};
+    const double b[3] = {(xe[6] + ue[6]) - X0, (xe[7] + ue[7]) - X1, (xe[8] + ue[8]) - X2};
+    const double c[3] = {(xe[9] + ue[9]) - X0, (xe[10] + ue[10]) - X1, (xe[11] + ue[11]) - X2};
+    const double bxc[3] = {b[1] * c[2] - b[2] * c[1], b[2] * c[0] - b[0] * c[2], b[0] * c[1] - b[1] * c[0]};
+    const double cxa[3] = {c[1] * a[2] - c[2] * a[1], c[2] * a[0] - c[0] * a[2], c[0] * a[1] - c[1] * a[0]};
+    const double axb[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+    const double det = a[0] * bxc[0] + a[1] * bxc[1] + a[2] * bxc[2];
+    const double id = det != 0 ? 1.0 / det : 0.0;
+    double g[4][3];
+    for (int i = 0; i < 3; ++i) {
+      g[1][i] = bxc[i] * id;
+      g[2][i] = cxa[i] * id;
+      g[3][i] = axb[i] * id;
+      g[0][i] = -(g[1][i] + g[2][i] + g[3][i]);
+    }
+    const double vol = det / 6.0;
+    bool sl = (alive[e] == 0) | !(vol > 1e-6 * v0[e]);
+    if (erode > 0) {
+      // The Green strain of the total deformation, as element_kernel.
+      const double* dm = dm0inv + 9 * e;
+      const double ed[3][3] = {{a[0], a[1], a[2]}, {b[0], b[1], b[2]}, {c[0], c[1], c[2]}};
+      double F[3][3];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          double s = 0;
+          for (int q = 0; q < 3; ++q) s += ed[q][i] * dm[3 * q + j];
+          F[i][j] = s;
+        }
+      double e2 = 0;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          const double cc = F[0][i] * F[0][j] + F[1][i] * F[1][j] + F[2][i] * F[2][j];
+          const double E = 0.5 * (cc - (i == j ? 1.0 : 0.0));
+          e2 += E * E;
+        }
+      sl |= e2 > erode * erode;
+    }
+    double L[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    for (int k = 0; k < 4; ++k)
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) L[i][j] += ve[3 * k + i] * g[k][j];
+    const double D[6] = {L[0][0], L[1][1], L[2][2], 0.5 * (L[0][1] + L[1][0]), 0.5 * (L[1][2] + L[2][1]),
+                         0.5 * (L[2][0] + L[0][2])};
+    const double w01 = 0.5 * (L[0][1] - L[1][0]), w12 = 0.5 * (L[1][2] - L[2][1]),
+                 w20 = 0.5 * (L[2][0] - L[0][2]);
+    double* se = sig + 6 * e;
+    const double s00 = se[0], s11 = se[1], s22 = se[2], s01 = se[3], s12 = se[4], s20 = se[5];
+    const double r00 = 2.0 * (w01 * s01 - w20 * s20);
+    const double r11 = 2.0 * (-w01 * s01 + w12 * s12);
+    const double r22 = 2.0 * (w20 * s20 - w12 * s12);
+    const double r01 = w01 * (s11 - s00) - w20 * s12 + w12 * s20;
+    const double r12 = w12 * (s22 - s11) - w01 * s20 + w20 * s01;
+    const double r20 = w20 * (s00 - s22) - w12 * s01 + w01 * s12;
+    double st[6] = {s00 + r00 * dt, s11 + r11 * dt, s22 + r22 * dt, s01 + r01 * dt, s12 + r12 * dt, s20 + r20 * dt};
+    double deps[6];
+    for (int q = 0; q < 6; ++q) deps[q] = D[q] * dt;
+    elastic_update(tK, tG, st, deps);
+    if (plastic) {
+      // MohrCoulomb::tension_cap and mc_surely_elastic, in masks.
+      const double C = mcs[4 * e], T = mcs[4 * e + 1];
+      const double apex = tan_phi > 0.0 ? C / tan_phi : T;
+      const double Tc = tan_phi > 0.0 ? (T < apex ? T : apex) : T;
+      const double p = (st[0] + st[1] + st[2]) * (1.0 / 3.0);
+      const double dx = st[0] - p, dy = st[1] - p, dz = st[2] - p;
+      const double ss = dx * dx + dy * dy + dz * dz + 2.0 * (st[3] * st[3] + st[4] * st[4] + st[5] * st[5]);
+      const double room_t = Tc - p;
+      const double room_s = (p * (1.0 - N_phi) + 2.0 * C * sqrt_N_phi) * pc_inv_kappa;
+      const double room = room_t < room_s ? room_t : room_s;
+      const bool elastic = (room > 0.0) & ((2.0 / 3.0) * ss < room * room * (1.0 - 1e-10));
+      sl |= !elastic;
+    }
+    double sd[6];
+    const double trD = D[0] + D[1] + D[2];
+    for (int q = 0; q < 3; ++q) sd[q] = beta * (lam * trD + g2d * D[q]);
+    for (int q = 3; q < 6; ++q) sd[q] = beta * 2.0 * ec.G * D[q];
+    double pw = 0, dw = 0;
+    for (int q = 0; q < 3; ++q) {
+      pw += st[q] * deps[q];
+      dw += sd[q] * deps[q];
+    }
+    for (int q = 3; q < 6; ++q) {
+      pw += 2.0 * st[q] * deps[q];
+      dw += 2.0 * sd[q] * deps[q];
+    }
+    const double t[6] = {st[0] + sd[0], st[1] + sd[1], st[2] + sd[2], st[3] + sd[3], st[4] + sd[4], st[5] + sd[5]};
+    double* fe = f + 12 * e;
+    for (int k = 0; k < 4; ++k) {
+      fe[3 * k + 0] = -vol * (t[0] * g[k][0] + t[3] * g[k][1] + t[5] * g[k][2]);
+      fe[3 * k + 1] = -vol * (t[3] * g[k][0] + t[1] * g[k][1] + t[4] * g[k][2]);
+      fe[3 * k + 2] = -vol * (t[5] * g[k][0] + t[4] * g[k][1] + t[2] * g[k][2]);
+    }
+    for (int q = 0; q < 6; ++q) se[q] = sl ? se[q] : st[q];
+    slow[e - e0] = sl;
+    wp += sl ? 0.0 : vol * pw;
+    wdmp += sl ? 0.0 : vol * dw;
+  }
+  w[0] += wp;
+  w[1] += wdmp;
+}
+
 }  // namespace
 
 Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(params) {
@@ -69,10 +262,11 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
       for (int c = 0; c < 3; ++c) elem_dm0inv_[9 * e + 3 * r + c] = grad[r + 1][c];
   }
 
-  // Orientation of each virtual surface's a-side face against its normal, and the node ->
-  // node-pair lists used to gather spring forces without races.
+  // Orientation of each virtual surface's a-side face against its normal, the surfaces'
+  // spring constants, and each node pair's force slots in its two nodes (node i's slots in the
+  // order of its pairs' indices: the order of the gather, spring_forces).
   vs_sign_.resize(nvs);
-  std::vector<std::int32_t> count(nn + 1, 0);
+  vs_const_.resize(5 * nvs);
   for (std::size_t s = 0; s < nvs; ++s) {
     const double* a0 = &m_.x0[3 * m_.vs_nodes[6 * s]];
     const double* a1 = &m_.x0[3 * m_.vs_nodes[6 * s + 2]];
@@ -81,20 +275,28 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
     face_normal(a0, a1, a2, n);
     const double* n0 = &m_.vs_normal[3 * s];
     vs_sign_[s] = (n[0] * n0[0] + n[1] * n0[1] + n[2] * n0[2]) >= 0 ? 1 : -1;
-    for (int k = 0; k < 6; ++k) ++count[m_.vs_nodes[6 * s + k] + 1];
+    const double area = m_.vs_area[s] / 3.0;
+    double* c = &vs_const_[5 * s];
+    c[0] = m_.vs_kn[s];
+    c[1] = m_.vs_ks[s];
+    c[2] = area * m_.concrete.tension;
+    c[3] = area * m_.concrete.cohesion;
+    c[4] = 0.2 * std::sqrt(m_.vs_area[s]);
   }
-  node_sp_start_.assign(nn + 1, 0);
-  for (std::size_t i = 0; i < nn; ++i) node_sp_start_[i + 1] = node_sp_start_[i] + count[i + 1];
-  node_sp_.resize(node_sp_start_[nn]);
-  std::vector<std::int32_t> fill(nn, 0);
-  for (std::size_t s = 0; s < nvs; ++s)
-    for (int k = 0; k < 3; ++k) {
-      std::int32_t pair = static_cast<std::int32_t>(3 * s + k);
-      std::int32_t a = m_.vs_nodes[6 * s + 2 * k], b = m_.vs_nodes[6 * s + 2 * k + 1];
-      node_sp_[node_sp_start_[a] + fill[a]++] = -(pair + 1);
-      node_sp_[node_sp_start_[b] + fill[b]++] = pair + 1;
-    }
-  sp_force_.assign(9 * nvs, 0.0);
+  {
+    std::vector<std::int32_t> fill(nn, 0);
+    pair_slot_.resize(6 * nvs);
+    for (std::size_t s = 0; s < nvs; ++s)
+      for (int k = 0; k < 3; ++k)
+        for (int side = 0; side < 2; ++side) {
+          const std::int32_t nd = m_.vs_nodes[6 * s + 2 * k + side];
+          if (nd < 0 || static_cast<std::size_t>(nd) >= m_.num_concrete_nodes || fill[nd] >= 3)
+            throw InputError("model: block node " + std::to_string(nd) +
+                             " is not a concrete node on at most 3 virtual surfaces");
+          pair_slot_[2 * (3 * s + k) + side] = 3 * nd + fill[nd]++;
+        }
+    sp_slot_.assign(9 * m_.num_concrete_nodes, 0.0);
+  }
   // Element -> its virtual surfaces (code s) and symmetry faces (code -1 - f), for erosion.
   {
     std::vector<std::int32_t> cnt(nce + 1, 0);
@@ -137,7 +339,18 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
     cp.tolerance = p_.contact_tolerance;
     cp.friction = p_.contact_friction;
     cp.max_depth = std::max(10 * p_.contact_tolerance, 0.5 * lmin);
-    contact_.setup(m_.proj_faces, slaves, k, cp);
+    cp.beta = p_.contact_beta >= 0 ? p_.contact_beta : p_.beta / p_.contact_factor;
+    const bool ogive_ok = p_.rigid_projectile && m_.mesh.shape.ogive && !proj_nodes_.empty();
+    require(p_.contact_surface != "ogive" || ogive_ok,
+            "--contact-surface ogive needs a rigid projectile (--rigid-projectile) meshed by cdem-mesh");
+    if (ogive_ok && p_.contact_surface != "faceted") {
+      const Ogive& o = m_.mesh.shape.geometry;
+      const std::int32_t ref = proj_nodes_.front();
+      contact_.setup_ogive(OgiveDistance(o.diameter, o.crh, o.length), m_.mesh.shape.tip_z, ref,
+                           m_.x0[3 * ref + 2], slaves, k, cp);
+    } else {
+      contact_.setup(m_.proj_faces, slaves, k, cp);
+    }
   }
 
   // Initial state.
@@ -289,26 +502,41 @@ void Solver::element_forces() {
   bool newly_eroded = false;
   const bool plastic = p_.plastic;
   const ElasticConsts ec{K_c_, G_c_}, ep{K_p_, G_p_};
-#pragma omp parallel for schedule(static) reduction(+ : w_elem, w_damp) reduction(max : bad) reduction(|| : newly_eroded)
-  for (std::int64_t e = 0; e < nce; ++e) {
-    double* fe = f + 12 * e;  // element e owns block nodes 4e .. 4e+3
-    if (!s_.alive[e]) {
-      for (int q = 0; q < 12; ++q) fe[q] = 0.0;
-      continue;
+  const std::int64_t nblocks = (nce + kElemBlock - 1) / kElemBlock;
+#pragma omp parallel reduction(+ : w_elem, w_damp) reduction(max : bad) reduction(|| : newly_eroded)
+  {
+    std::uint8_t slow[kElemBlock];
+#pragma omp for schedule(static)
+    for (std::int64_t b = 0; b < nblocks; ++b) {
+      const std::int64_t e0 = b * kElemBlock, e1 = std::min(nce, e0 + kElemBlock);
+      double w[2] = {0, 0};
+      elements_elastic(e0, e1, x0, u, v, elem_dm0inv_.data(), elem_v0_.data(), s_.alive.data(), dt,
+                       beta, erode, s_.sig.data(), plastic ? &mc_ : nullptr, s_.mc.data(), ec, f, slow, w);
+      w_elem += w[0];
+      w_damp += w[1];
+      // The rest one by one: dead, eroding, inverted or possibly yielding elements.
+      for (std::int64_t e = e0; e < e1; ++e) {
+        if (!slow[e - e0]) continue;
+        double* fe = f + 12 * e;  // element e owns block nodes 4e .. 4e+3
+        if (!s_.alive[e]) {
+          for (int q = 0; q < 12; ++q) fe[q] = 0.0;
+          continue;
+        }
+        ElementResult r = element_kernel(x0 + 12 * e, u + 12 * e, v + 12 * e, nullptr, dt, beta,
+                                         &elem_dm0inv_[9 * e], elem_v0_[e], erode, &s_.sig[6 * e],
+                                         plastic ? &mc_ : nullptr, plastic ? &s_.mc[4 * e] : nullptr,
+                                         ec, fe);
+        if (r.status == ElementResult::kEroded) {
+          s_.alive[e] = 0;
+          newly_eroded = true;
+          for (int q = 0; q < 12; ++q) fe[q] = 0.0;
+        } else if (r.status == ElementResult::kInverted) {
+          bad = std::max(bad, e);
+        }
+        w_elem += r.work;
+        w_damp += r.damping_work;
+      }
     }
-    ElementResult r = element_kernel(x0 + 12 * e, u + 12 * e, v + 12 * e, nullptr, dt, beta,
-                                     &elem_dm0inv_[9 * e], elem_v0_[e], erode, &s_.sig[6 * e],
-                                     plastic ? &mc_ : nullptr, plastic ? &s_.mc[4 * e] : nullptr,
-                                     ec, fe);
-    if (r.status == ElementResult::kEroded) {
-      s_.alive[e] = 0;
-      newly_eroded = true;
-      for (int q = 0; q < 12; ++q) fe[q] = 0.0;
-    } else if (r.status == ElementResult::kInverted) {
-      bad = std::max(bad, e);
-    }
-    w_elem += r.work;
-    w_damp += r.damping_work;
   }
   if (bad >= 0)
     throw UnstableError("element " + std::to_string(bad) + " inverted" + at(s_) +
@@ -377,54 +605,106 @@ void Solver::spring_forces() {
   // would otherwise be damped without bound; docs/model.md).
   const double dt = dt_, beta = p_.beta / m_.params.spring_factor;
   const double tan_phi = std::tan(m_.concrete.friction_deg * M_PI / 180.0);
-  const double T = m_.concrete.tension, C = m_.concrete.cohesion;
   const bool breakable = p_.breakable;
   const double lost_close = p_.contact_tolerance;
   const double* x0 = m_.x0.data();
   const double* u = s_.u.data();
   const double* v = s_.v.data();
+  const std::int32_t* vsn = m_.vs_nodes.data();
+  const std::int8_t* sign = vs_sign_.data();
+  const double* vc = vs_const_.data();
+  const std::int32_t* ps = pair_slot_.data();
+  double* slot = sp_slot_.data();
+  double* sfn = s_.sp_fn.data();
+  double* sfs = s_.sp_fs.data();
+  double* sdn = s_.sp_dn.data();
+  double* sds = s_.sp_ds.data();
+  std::uint8_t* sbr = s_.sp_broken.data();
+  const double a_damp = beta > 0 && dt > 0 ? beta / dt : 0.0;
+  const std::int64_t nblocks = (nvs + kSpringBlock - 1) / kSpringBlock;
   double w_spring = 0, w_damp = 0;
-#pragma omp parallel for schedule(static) reduction(+ : w_spring, w_damp)
-  for (std::int64_t s = 0; s < nvs; ++s) {
-    const std::int32_t* nd = &m_.vs_nodes[6 * s];
-    // Current normal of the a-side face (the pair's faces stay close while the springs hold).
-    double xa[3][3];
-    for (int k = 0; k < 3; ++k)
-      for (int i = 0; i < 3; ++i) xa[k][i] = x0[3 * nd[2 * k] + i] + u[3 * nd[2 * k] + i];
-    double n[3];
-    face_normal(xa[0], xa[1], xa[2], n);
-    for (int i = 0; i < 3; ++i) n[i] *= vs_sign_[s];
-    const double area = m_.vs_area[s] / 3.0;
-    SpringConsts sc{m_.vs_kn[s], m_.vs_ks[s], area * T, area * C, tan_phi, beta, breakable};
-    sc.lost = lost_close;
-    sc.lost_far = 0.2 * std::sqrt(m_.vs_area[s]);
-    for (int k = 0; k < 3; ++k) {
-      const std::int64_t p = 3 * s + k;
-      const double* va = v + 3 * nd[2 * k];
-      const double* vb = v + 3 * nd[2 * k + 1];
-      double du[3] = {(vb[0] - va[0]) * dt, (vb[1] - va[1]) * dt, (vb[2] - va[2]) * dt};
-      SpringWork w = semi_spring_step(sc, n, du, dt, s_.sp_fn[p], &s_.sp_fs[3 * p], s_.sp_dn[p],
-                                      &s_.sp_ds[3 * p], s_.sp_broken[p], &sp_force_[3 * p]);
-      w_spring += w.work;
-      w_damp += w.damping_work;
+#pragma omp parallel reduction(+ : w_spring, w_damp)
+  {
+    // Per-block buffers of the pairs' normals, relative increments, constants and forces.
+    double nrm[9 * kSpringBlock], dub[9 * kSpringBlock], kc[12 * kSpringBlock], force[9 * kSpringBlock];
+    std::uint8_t slow[3 * kSpringBlock];
+#pragma omp for schedule(static)
+    for (std::int64_t b = 0; b < nblocks; ++b) {
+      const std::int64_t s0 = b * kSpringBlock, s1 = std::min<std::int64_t>(nvs, s0 + kSpringBlock);
+      const int np = static_cast<int>(3 * (s1 - s0));
+      // Gather: the current normal of the a-side face (the pair's faces stay close while the
+      // springs hold) and each pair's relative displacement increment.
+      for (std::int64_t s = s0; s < s1; ++s) {
+        const std::int32_t* nd = vsn + 6 * s;
+        double xa[3][3];
+        for (int k = 0; k < 3; ++k)
+          for (int i = 0; i < 3; ++i) xa[k][i] = x0[3 * nd[2 * k] + i] + u[3 * nd[2 * k] + i];
+        double n[3];
+        face_normal(xa[0], xa[1], xa[2], n);
+        for (int i = 0; i < 3; ++i) n[i] *= sign[s];
+        const double* c = vc + 5 * s;
+        for (int k = 0; k < 3; ++k) {
+          const std::int64_t q = 3 * (s - s0) + k;
+          const double* va = v + 3 * nd[2 * k];
+          const double* vb = v + 3 * nd[2 * k + 1];
+          for (int i = 0; i < 3; ++i) {
+            nrm[q + i * kB] = n[i];
+            dub[q + i * kB] = (vb[i] - va[i]) * dt;
+          }
+          for (int i = 0; i < 4; ++i) kc[q + i * kB] = c[i];
+        }
+      }
+      const std::int64_t p0 = 3 * s0;
+      double w[2] = {0, 0};
+      springs_intact(np, nrm, dub, kc, tan_phi, a_damp, breakable, sfn + p0, sfs + 3 * p0, sdn + p0,
+                     sds + 3 * p0, sbr + p0, slow, force, w);
+      w_spring += w[0];
+      w_damp += w[1];
+      // The rest (broken, breaking or slipping pairs) through the full kernel, then the forces
+      // into the nodes' slots.
+      for (int q = 0; q < np; ++q) {
+        const std::int64_t p = p0 + q;
+        if (slow[q]) {
+          const double* c = vc + 5 * (p / 3);
+          SpringConsts sc{c[0], c[1], c[2], c[3], tan_phi, beta, breakable};
+          sc.lost = lost_close;
+          sc.lost_far = c[4];
+          const double nq[3] = {nrm[q], nrm[q + kB], nrm[q + 2 * kB]};
+          const double dq[3] = {dub[q], dub[q + kB], dub[q + 2 * kB]};
+          double fq[3];
+          const SpringWork sw = semi_spring_step(sc, nq, dq, dt, sfn[p], &sfs[3 * p], sdn[p], &sds[3 * p],
+                                                 sbr[p], fq);
+          for (int i = 0; i < 3; ++i) force[q + i * kB] = fq[i];
+          w_spring += sw.work;
+          w_damp += sw.damping_work;
+        }
+        double* fa = slot + 3 * ps[2 * p];
+        double* fb = slot + 3 * ps[2 * p + 1];
+        for (int i = 0; i < 3; ++i) {
+          fb[i] = force[q + i * kB];
+          fa[i] = -force[q + i * kB];
+        }
+      }
     }
   }
   work_local_[kWorkSpring] += w_spring;
   work_local_[kWorkDamp] += w_damp;
-  // Gather per node (each node reads its own pair list: no races, deterministic).
+  // Gather per node: its (at most) 3 slots in its pairs' order; unused slots hold zeros.
   const std::int64_t nn = static_cast<std::int64_t>(m_.num_concrete_nodes);
   double* f = f_.data();
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < nn; ++i) {
+    const double* q = slot + 9 * i;
     double a0 = 0, a1 = 0, a2 = 0;
-    for (std::int32_t q = node_sp_start_[i]; q < node_sp_start_[i + 1]; ++q) {
-      std::int32_t code = node_sp_[q];
-      const double sign = code > 0 ? 1.0 : -1.0;
-      const double* fp = &sp_force_[3 * (std::abs(code) - 1)];
-      a0 += sign * fp[0];
-      a1 += sign * fp[1];
-      a2 += sign * fp[2];
-    }
+    a0 += q[0];
+    a1 += q[1];
+    a2 += q[2];
+    a0 += q[3];
+    a1 += q[4];
+    a2 += q[5];
+    a0 += q[6];
+    a1 += q[7];
+    a2 += q[8];
     f[3 * i] += a0;
     f[3 * i + 1] += a1;
     f[3 * i + 2] += a2;
@@ -480,6 +760,12 @@ void Solver::symmetry_forces() {
 }
 
 void Solver::contact_forces() {
+  if (contact_.ogive()) {
+    work_local_[kWorkFriction] +=
+        contact_.apply_ogive(m_.x0.data(), s_.u.data(), s_.v.data(), dt_, f_.data(), s_.contact_fs.data());
+    work_local_[kWorkDamp] += contact_.damping_work();
+    return;
+  }
   // Positions of this step (u at t).
   x_.resize(s_.u.size());
   const std::int64_t n = static_cast<std::int64_t>(s_.u.size());
@@ -497,22 +783,38 @@ void Solver::integrate() {
   double* u = s_.u.data();
   double* v = s_.v.data();
   const double* f = f_.data();
-  std::int64_t bad = -1;
-#pragma omp parallel for schedule(static) reduction(max : bad)
+  const double* imass = inv_mass_.data();
+  const std::uint8_t* fix = m_.fix.data();
+  // Straight-line and branch-free per node; a non-finite displacement is caught by a flag
+  // (|u| <= max is false for inf and NaN) and located only when it occurs.
+  int nonfinite = 0;
+#pragma omp parallel for schedule(static) reduction(| : nonfinite)
   for (std::int64_t i = 0; i < nn; ++i) {
-    const double im = inv_mass_[i];
-    const std::uint8_t fx = m_.fix[i];
-    for (int d = 0; d < 3; ++d) {
-      double vi = v[3 * i + d];
-      double a = f[3 * i + d] * im - alpha * vi;
-      vi += a * dt;
-      if ((d == 0 && (fx & kFixX)) || (d == 1 && (fx & kFixY))) vi = 0.0;
-      v[3 * i + d] = vi;
-      u[3 * i + d] += vi * dt;
-    }
-    if (!std::isfinite(u[3 * i]) || !std::isfinite(u[3 * i + 1]) || !std::isfinite(u[3 * i + 2])) bad = std::max(bad, i);
+    const double im = imass[i];
+    const std::uint8_t fx = fix[i];
+    double* vi = v + 3 * i;
+    double* ui = u + 3 * i;
+    const double* fi = f + 3 * i;
+    double v0 = vi[0] + (fi[0] * im - alpha * vi[0]) * dt;
+    double v1 = vi[1] + (fi[1] * im - alpha * vi[1]) * dt;
+    const double v2 = vi[2] + (fi[2] * im - alpha * vi[2]) * dt;
+    v0 = (fx & kFixX) ? 0.0 : v0;
+    v1 = (fx & kFixY) ? 0.0 : v1;
+    vi[0] = v0;
+    vi[1] = v1;
+    vi[2] = v2;
+    const double u0 = ui[0] + v0 * dt, u1 = ui[1] + v1 * dt, u2 = ui[2] + v2 * dt;
+    ui[0] = u0;
+    ui[1] = u1;
+    ui[2] = u2;
+    constexpr double big = std::numeric_limits<double>::max();
+    nonfinite |= !(std::fabs(u0) <= big && std::fabs(u1) <= big && std::fabs(u2) <= big);
   }
-  if (bad >= 0) throw UnstableError("node " + std::to_string(bad) + " has a non-finite displacement" + at(s_));
+  if (nonfinite) {
+    std::int64_t bad = nn - 1;  // the last such node, as before
+    while (bad > 0 && std::isfinite(u[3 * bad]) && std::isfinite(u[3 * bad + 1]) && std::isfinite(u[3 * bad + 2])) --bad;
+    throw UnstableError("node " + std::to_string(bad) + " has a non-finite displacement" + at(s_));
+  }
   if (p_.rigid_projectile && !proj_nodes_.empty()) {
     // Rigid projectile (--rigid-projectile): quarter symmetry leaves it one degree of freedom,
     // the translation along z; its acceleration is the resultant force over its mass. The

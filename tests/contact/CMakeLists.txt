@@ -1,0 +1,1 @@
+cdem_test(test_contact_surface test_ogive_distance.cpp test_rigid_ogive.cpp)
