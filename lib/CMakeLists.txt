@@ -8,7 +8,7 @@ target_include_directories(cdem PUBLIC ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(cdem PUBLIC ${HDF5_C_DEFINITIONS})
 target_compile_options(cdem PRIVATE -Wall -Wextra)
 
-foreach(dir core io mesh model material interface contact fiber solver crack)
+foreach(dir core io mesh model material interface contact fiber solver crack report)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
