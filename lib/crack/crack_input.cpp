@@ -34,6 +34,14 @@ void check_crack_input(const CrackInput& in, const std::string& where) {
   check_rows(in.spring_ds.size() / 3, nvs, where, "/final/spring_ds", "virtual surfaces");
   check_rows(in.spring_broken.size() / 3, nvs, where, "/final/spring_broken", "virtual surfaces");
   check_rows(in.node_u.size() / 3, nb, where, "/final/node_u", "block nodes");
+  if (!in.elem_alive.empty()) {
+    check_rows(in.vs_elems.size() / 2, nvs, where, "/model/vs_elems", "virtual surfaces");
+    for (auto e : in.vs_elems)
+      require(e >= 0 && static_cast<std::size_t>(e) < in.elem_alive.size(),
+              where + ": /model/vs_elems names an element beyond /final/elem_alive");
+    if (!in.elem_nodes.empty())
+      check_rows(in.elem_alive.size(), in.elem_nodes.size() / 4, where, "/final/elem_alive", "elements");
+  }
   check_rows(in.face_tag.size(), in.mesh_faces.size() / 3, where, "/mesh/face_tag", "faces");
   if (!in.face_part.empty())
     check_rows(in.face_part.size(), in.mesh_faces.size() / 3, where, "/mesh/face_part", "faces");
@@ -80,6 +88,10 @@ CrackInput read_crack_input(const h5::File& f) {
   in.vs_orig_nodes = f.read_table<std::int32_t>("/model/vs_orig_nodes", 3, &r);
   in.vs_area = f.read_table<double>("/model/vs_area", 0, &r);
   if (f.has("/model/vs_normal")) in.vs_normal = f.read_table<double>("/model/vs_normal", 3, &r);
+  if (f.has("/model/vs_elems") && f.has("/final/elem_alive")) {
+    in.vs_elems = f.read_table<std::int32_t>("/model/vs_elems", 2, &r);
+    in.elem_alive = f.read_table<std::uint8_t>("/final/elem_alive", 0, &r);
+  }
   // The final interface state: without it there is nothing to say about cracks.
   for (const char* name : {"/final/spring_dn", "/final/spring_ds", "/final/spring_broken",
                            "/final/node_u"})

@@ -22,6 +22,7 @@ struct CrackInput {
   std::vector<std::int32_t> vs_orig_nodes;///< (nvs, 3) mesh nodes of each virtual surface
   std::vector<double> vs_area;            ///< (nvs) face area, m2
   std::vector<double> vs_normal;          ///< (nvs, 3) unit normal (may be empty)
+  std::vector<std::int32_t> vs_elems;     ///< (nvs, 2) blocks a and b of each face (may be empty)
   // Symmetry faces: concrete faces on x = 0 or y = 0, each bonded to its mirror image in the
   // full target (Model::sym_*). All empty in files written before they existed.
   std::vector<std::int32_t> sym_orig_nodes;///< (nsym, 3) mesh nodes of each symmetry face
@@ -35,6 +36,10 @@ struct CrackInput {
   std::vector<double> sym_dn;             ///< (nsym, 3) opening of each pair (2 x the node's
                                           ///< displacement off the plane), opening positive, m
   std::vector<std::uint8_t> sym_broken;   ///< (nsym, 3) nonzero if the pair has failed
+  /// (ne) 0 for an element eroded during the run (may be empty: none). An eroded element is
+  /// the tunnel's material, gone: a face between it and a live block is the tunnel wall, not a
+  /// crack, and its nodes fly off as free particles, not part of the crater (docs/cracks.md).
+  std::vector<std::uint8_t> elem_alive;
 
   std::size_t num_mesh_nodes() const { return mesh_nodes.size() / 3; }
   std::size_t num_vs() const { return vs_area.size(); }

@@ -18,6 +18,12 @@ void push_centroid(const CrackInput& in, const std::int32_t* nodes, CrackSurface
 
 bool all_broken(const std::uint8_t* b) { return b[0] && b[1] && b[2]; }
 
+// A face next to an eroded element is the tunnel's wall, not a crack (CrackInput::elem_alive).
+bool next_to_eroded(const CrackInput& in, std::size_t f) {
+  if (in.elem_alive.empty()) return false;
+  return !in.elem_alive[in.vs_elems[2 * f]] || !in.elem_alive[in.vs_elems[2 * f + 1]];
+}
+
 }  // namespace
 
 std::size_t CrackSurfaces::num_symmetry() const {
@@ -30,7 +36,7 @@ CrackSurfaces find_crack_surfaces(const CrackInput& in) {
   CrackSurfaces c;
   const std::size_t nvs = in.num_vs(), nsym = in.num_sym();
   std::size_t nc = 0;
-  for (std::size_t f = 0; f < nvs; ++f) nc += all_broken(&in.spring_broken[3 * f]);
+  for (std::size_t f = 0; f < nvs; ++f) nc += all_broken(&in.spring_broken[3 * f]) && !next_to_eroded(in, f);
   for (std::size_t f = 0; f < nsym; ++f) nc += all_broken(&in.sym_broken[3 * f]);
   c.vs.reserve(nc);
   c.sym.reserve(nc);
@@ -43,7 +49,7 @@ CrackSurfaces find_crack_surfaces(const CrackInput& in) {
   c.normal.reserve(3 * nc);
   for (std::size_t f = 0; f < nvs; ++f) {
     // A face with a spring still holding is intact.
-    if (!all_broken(&in.spring_broken[3 * f])) continue;
+    if (!all_broken(&in.spring_broken[3 * f]) || next_to_eroded(in, f)) continue;
     const double* dn = &in.spring_dn[3 * f];
     const double* ds = &in.spring_ds[3 * f];
     c.vs.push_back(static_cast<std::int32_t>(f));

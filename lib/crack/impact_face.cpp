@@ -60,8 +60,10 @@ std::vector<std::uint8_t> target_block_nodes(const CrackInput& in) {
   std::vector<std::uint8_t> target(in.num_block_nodes(), 1);
   if (in.elem_part.empty()) return target;
   std::fill(target.begin(), target.end(), 0);
+  // Nodes of eroded elements fly off as free particles: not part of the target's surface.
   for (std::size_t e = 0; e < in.elem_part.size(); ++e)
-    if (in.elem_part[e] == static_cast<std::int32_t>(Part::Target))
+    if (in.elem_part[e] == static_cast<std::int32_t>(Part::Target) &&
+        (in.elem_alive.empty() || in.elem_alive[e]))
       for (int k = 0; k < 4; ++k) target[in.elem_nodes[4 * e + k]] = 1;
   return target;
 }

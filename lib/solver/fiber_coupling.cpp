@@ -77,6 +77,14 @@ void FiberCoupling::setup(const Model& m, double beta) {
     const std::int32_t q = slot[fm.elem[k]];
     el_items_[el_start_[q] + fill[q]++] = static_cast<std::int32_t>(k);
   }
+  item_of_.resize(nf_);
+  item_w_.resize(4 * nf_);
+  item_f_.assign(3 * nf_, 0.0);
+  for (std::size_t c = 0; c < nf_; ++c) {
+    const std::int32_t k = el_items_[c];
+    item_of_[k] = static_cast<std::int32_t>(c);
+    for (int i = 0; i < 4; ++i) item_w_[4 * c + i] = fm.w[4 * k + i];
+  }
 
   // Stable step (Gershgorin on M^-1 K of the fibre springs and rods, block-row norms).
   std::vector<double> krod(nf_, 0.0);
@@ -154,9 +162,11 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
         const double kn = bond_[k].pulled_out ? 0.0 : bp.kn, ks = bp.ks;
         for (int d = 0; d < 3; ++d) F[d] -= bd * (kn * ddn * p[d] + ks * (dd[d] - ddn * p[d]));
       }
+      double* fi = &item_f_[3 * static_cast<std::size_t>(item_of_[k])];
       for (int d = 0; d < 3; ++d) {
         bf_[3 * k + d] = F[d];
         ff_[3 * k + d] = F[d];
+        fi[d] = F[d];
       }
       work -= F[0] * dd[0] + F[1] * dd[1] + F[2] * dd[2];
     }
@@ -192,10 +202,10 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
   for (std::int64_t q = 0; q < nel; ++q) {
     double acc[12] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
     for (std::int32_t c = el_start_[q]; c < el_start_[q + 1]; ++c) {
-      const std::size_t k = el_items_[c];
-      const double* F = &bf_[3 * k];
+      const double* F = &item_f_[3 * static_cast<std::size_t>(c)];
+      const double* wc = &item_w_[4 * static_cast<std::size_t>(c)];
       for (int i = 0; i < 4; ++i) {
-        const double wi = wt[4 * k + i];
+        const double wi = wc[i];
         for (int d = 0; d < 3; ++d) acc[3 * i + d] += wi * F[d];
       }
     }

@@ -89,6 +89,11 @@ class FiberCoupling {
   // Elements holding fibre nodes and, per element, its fibre nodes (CSR): the reactions are
   // gathered per element, so no two threads add to one block node.
   std::vector<std::int32_t> el_, el_start_, el_items_;
+  // The gather's inputs in its own (element) order, so that it reads them in sequence: per
+  // item c of el_items_, the weights of its fibre node (4) and its spring force this step (3),
+  // which forces() scatters there; item_of_[k]: the item of fibre node k.
+  std::vector<std::int32_t> item_of_;
+  std::vector<double> item_w_, item_f_;
   std::vector<std::uint8_t> driven_;  // empty unless drive() was called
   std::vector<double> drive_v_;
 };

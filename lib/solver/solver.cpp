@@ -506,7 +506,9 @@ void Solver::element_forces() {
 #pragma omp parallel reduction(+ : w_elem, w_damp) reduction(max : bad) reduction(|| : newly_eroded)
   {
     std::uint8_t slow[kElemBlock];
-#pragma omp for schedule(static)
+    // Blocks dealt round-robin: the impact zone (yielding elements, broken pairs: the slow
+    // path) is spread over the threads, deterministically for a given thread count.
+#pragma omp for schedule(static, 1)
     for (std::int64_t b = 0; b < nblocks; ++b) {
       const std::int64_t e0 = b * kElemBlock, e1 = std::min(nce, e0 + kElemBlock);
       double w[2] = {0, 0};
@@ -628,7 +630,9 @@ void Solver::spring_forces() {
     // Per-block buffers of the pairs' normals, relative increments, constants and forces.
     double nrm[9 * kSpringBlock], dub[9 * kSpringBlock], kc[12 * kSpringBlock], force[9 * kSpringBlock];
     std::uint8_t slow[3 * kSpringBlock];
-#pragma omp for schedule(static)
+    // Blocks dealt round-robin: the impact zone (yielding elements, broken pairs: the slow
+    // path) is spread over the threads, deterministically for a given thread count.
+#pragma omp for schedule(static, 1)
     for (std::int64_t b = 0; b < nblocks; ++b) {
       const std::int64_t s0 = b * kSpringBlock, s1 = std::min<std::int64_t>(nvs, s0 + kSpringBlock);
       const int np = static_cast<int>(3 * (s1 - s0));

@@ -144,3 +144,40 @@ TEST(SymmetryCrackSurfaces, InconsistentInputRejected) {
     EXPECT_THROW(check_crack_input(r.in, "bad"), InputError);
   }
 }
+
+TEST(CrackSurfaces, FacesNextToAnErodedElementAreTheTunnelNotACrack) {
+  auto r = test::make_box_run(2);
+  const std::size_t nvs = r.in.num_vs(), ne = r.in.elem_part.size();
+  ASSERT_GE(ne, 3u);
+  r.break_face(0, 1e-5, 0.0);
+  r.break_face(3, 2e-5, 0.0);
+  // Face 0 lies between elements 0 and 1, face 3 between 1 and 2 (labels for the test), every
+  // other face between 0 and 2; element 1 eroded.
+  r.in.vs_elems.assign(2 * nvs, 0);
+  for (std::size_t f = 0; f < nvs; ++f) r.in.vs_elems[2 * f + 1] = 2;
+  r.in.vs_elems[1] = 1;
+  r.in.vs_elems[6] = 1;
+  r.in.elem_alive.assign(ne, 1);
+  EXPECT_EQ(find_crack_surfaces(r.in).size(), 2u);
+  r.in.elem_alive[1] = 0;
+  EXPECT_EQ(find_crack_surfaces(r.in).size(), 0u);
+  r.in.elem_alive[1] = 1;
+  r.in.elem_alive[0] = 0;  // face 3 (1-2) stays a crack, face 0 (0-1) is the tunnel's wall
+  CrackSurfaces c = find_crack_surfaces(r.in);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c.vs[0], 3);
+}
+
+TEST(Crater, IgnoresTheNodesOfErodedElements) {
+  auto r = test::make_box_run(2);
+  const std::size_t ne = r.in.elem_part.size();
+  // Every target block node pushed 1 mm in, but element 0's nodes flew 1 m away (eroded).
+  for (std::size_t b = 0; b < r.in.num_block_nodes(); ++b) r.in.node_u[3 * b + 2] = -1e-3;
+  for (int k = 0; k < 4; ++k) r.in.node_u[3 * r.in.elem_nodes[k] + 2] = -1.0;
+  r.in.elem_alive.assign(ne, 1);
+  r.in.elem_alive[0] = 0;
+  r.in.vs_elems.assign(2 * r.in.num_vs(), 1);
+  Crater c = crater(r.in);
+  ASSERT_GT(c.size(), 0u);
+  for (std::size_t p = 0; p < c.size(); ++p) EXPECT_NEAR(c.xyd[3 * p + 2], 1e-3, 1e-15);
+}

@@ -1,0 +1,123 @@
+#!/usr/bin/env bash
+# The benchmark of the CDEM step (issue 7): grind time by phase of plain-1080 and frc3-1080 at the
+# paper's mesh size on 1 and 2 threads, and a scaling sweep over meshes of about 15 k, 60 k, 240 k
+# and 0.9 M tets; writes results/bench.md.
+#   bash bench/run.sh [BUILD]      BUILD: the build directory (default $BUILD or "build")
+# Environment: BENCH_OUT (work files, default out/bench), BENCH_REPEAT (runs per measurement, the
+# fastest is kept: default 3), BENCH_STEPS (timed steps on the paper's mesh, default 1000),
+# BENCH_SWEEP=0 to skip the sweep.  Models are made once and reused (delete BENCH_OUT to redo).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD=${1:-${BUILD:-build}}
+OUT=${BENCH_OUT:-out/bench}
+REPEAT=${BENCH_REPEAT:-3}
+STEPS=${BENCH_STEPS:-1000}
+SWEEP=${BENCH_SWEEP:-1}
+MD=results/bench.md
+BIN=$BUILD/bin
+mkdir -p "$OUT" results
+
+cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DCDEM_BUILD_BENCH=ON >/dev/null
+cmake --build "$BUILD" -j2 --target cdem-mesh cdem-build cdem-fibers cdem-bench >/dev/null
+
+# model NAME CASE [extra cdem-mesh options]: mesh (+ fibres) and model under $OUT/NAME.
+model() {
+  local name=$1 case=cases/$2/case.ini; shift 2
+  local d=$OUT/$name
+  mkdir -p "$d"
+  if [ ! -f "$d/model.h5" ]; then
+    [ -f "$d/mesh.h5" ] || "$BIN/cdem-mesh" --config "$case" "$@" -o "$d/mesh.h5" >"$d/mesh.txt"
+    local fib=()
+    if grep -qE '^[[:space:]]*fiber-fraction' "$case"; then
+      "$BIN/cdem-fibers" --config "$case" --mesh "$d/mesh.h5" -o "$d/fibers.h5" >"$d/fibers.txt"
+      fib=(--fibers "$d/fibers.h5")
+    fi
+    "$BIN/cdem-build" "$d/mesh.h5" --config "$case" "${fib[@]}" -o "$d/model.h5" >"$d/model.txt"
+  fi
+}
+
+# bench NAME CASE THREADS STEPS WARMUP: one cdem-bench line per thread count into $OUT/NAME/bench.txt.
+bench() {
+  local name=$1 case=cases/$2/case.ini threads=$3 steps=$4 warmup=$5
+  "$BIN/cdem-bench" "$OUT/$name/model.h5" --config "$case" --label "$name" --threads-list "$threads" \
+    --steps "$steps" --warmup "$warmup" --repeat "$REPEAT" | tee "$OUT/$name/bench.txt"
+}
+
+# field FILE KEY [LINE-FILTER]: the value of KEY=VALUE on the (first matching) line.
+field() { grep -E "${3:-.}" "$1" | head -1 | tr ' ' '\n' | sed -n "s/^$2=//p"; }
+
+model plain-1080 plain-1080
+model frc3-1080 frc3-1080
+LOAD0=$(cut -d' ' -f1-3 /proc/loadavg)
+bench plain-1080 plain-1080 1,2 "$STEPS" 100
+bench frc3-1080 frc3-1080 1,2 "$STEPS" 100
+
+# Sweep: the plain-1080 geometry with every element size scaled by s (tets ~ 1 / s^3). Each
+# mesh is timed over steps of about the same total work (~16 M element-steps, at least 20).
+SWEEP_SCALES=(1 0.63 0.397 0.25)
+if [ "$SWEEP" != 0 ]; then
+  for s in "${SWEEP_SCALES[@]}"; do
+    name=sweep-$s
+    fine=$(awk -v s="$s" 'BEGIN{printf "%.6g", 0.0055 * s}')
+    coarse=$(awk -v s="$s" 'BEGIN{printf "%.6g", 0.028 * s}')
+    model "$name" plain-1080 --fine-size "$fine" --coarse-size "$coarse"
+    ne=$(grep -E '^tets:' "$OUT/$name/mesh.txt" | awk '{print $2}')
+    steps=$(( 16000000 / ne )); [ "$steps" -lt 20 ] && steps=20
+    bench "$name" plain-1080 1,2 "$steps" 10
+  done
+fi
+
+# results/bench.md
+{
+  echo "# Grind time of the CDEM step (cdem-bench)"
+  echo
+  echo "Reproduce: \`make -f Makefile.cases bench\` (= \`bash bench/run.sh $BUILD\`)."
+  echo "Machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores available,"
+  echo "$(free -g | awk '/Mem:/{print $2}') GB RAM; $(c++ --version | head -1); $(date -u +%Y-%m-%d)."
+  echo "Each figure is the fastest of $REPEAT runs (the machine may be shared: the fastest run"
+  echo "is the least disturbed one). ns per element-step: wall time of a phase / (steps x tets);"
+  echo "the step starts from the model's initial state (impact at step 0), warm-up steps untimed."
+  echo "\"output\" is the history rows and frames cdem-run's loop records (no file writes)."
+  echo "Load average (1, 5, 15 min) before the runs: $LOAD0; after: $(cut -d' ' -f1-3 /proc/loadavg)"
+  echo "(above 1, other processes shared the cores: 2-thread figures are then not meaningful)."
+  echo
+  echo "## plain-1080 and frc3-1080 at the paper's mesh"
+  echo
+  echo "| model | tets | threads | total | elements | springs | fibres | contact | integration | output | speed-up | fibres ns/fibre node |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
+  for name in plain-1080 frc3-1080; do
+    f=$OUT/$name/bench.txt
+    ne=$(field "$f" elements model=)
+    t1=$(field "$f" grind_ns threads=1)
+    for th in 1 2; do
+      l="threads=$th "
+      g=$(field "$f" grind_ns "$l")
+      sp=$(awk -v a="$t1" -v b="$g" 'BEGIN{printf "%.2f", a / b}')
+      fn=$(field "$f" fibre_ns_per_node "$l"); fn=${fn:--}
+      echo "| $name | $ne | $th | $g | $(field "$f" elements "$l") | $(field "$f" springs "$l") | $(field "$f" fibres "$l") | $(field "$f" contact "$l") | $(field "$f" integration "$l") | $(field "$f" output "$l") | $sp | $fn |"
+    done
+  done
+  echo
+  echo "Memory (heap bytes per element: the model as read, and what the solver adds):"
+  echo
+  for name in plain-1080 frc3-1080; do
+    echo "- $name: $(grep memory_bytes_per_element "$OUT/$name/bench.txt" | cut -d' ' -f2-)"
+  done
+  if [ "$SWEEP" != 0 ]; then
+    echo
+    echo "## Scaling sweep (plain-1080 geometry, element sizes x s)"
+    echo
+    echo "| s | tets | steps | ns/element-step 1 thread | 2 threads | speed-up | vs smallest (1 thread) | memory B/element (model + solver) |"
+    echo "|---|---|---|---|---|---|---|---|"
+    base=""
+    for s in "${SWEEP_SCALES[@]}"; do
+      f=$OUT/sweep-$s/bench.txt
+      g1=$(field "$f" grind_ns threads=1); g2=$(field "$f" grind_ns threads=2)
+      [ -z "$base" ] && base=$g1
+      echo "| $s | $(field "$f" elements model=) | $(field "$f" steps threads=1) | $g1 | $g2 | $(awk -v a="$g1" -v b="$g2" 'BEGIN{printf "%.2f", a / b}') | $(awk -v a="$g1" -v b="$base" 'BEGIN{printf "%+.0f %%", 100 * (a / b - 1)}') | $(field "$f" total memory_bytes) |"
+    done
+  fi
+  echo
+  cat bench/changes.md
+} >"$MD"
+echo "wrote $MD"
