@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numeric>
 #include <cstdio>
 #include <filesystem>
 
@@ -148,9 +149,31 @@ FiberModel build_fiber_model(const Model& model, const std::string& path) {
     }
     fm.mass[k] = ff.material.density * g.volume[k];
   }
+  // Fibres in the order of their first node's insertion element: the elements are in Morton
+  // order, so the fibre loop of every step then walks the element arrays nearly in order
+  // instead of at random (the fibre coupling is memory-bound on those accesses).
+  const std::size_t npf = set.nodes_per_fiber();
+  {
+    std::vector<std::size_t> perm(set.count());
+    std::iota(perm.begin(), perm.end(), std::size_t{0});
+    std::stable_sort(perm.begin(), perm.end(), [&](std::size_t a, std::size_t b) {
+      return fm.elem[a * npf] < fm.elem[b * npf];
+    });
+    auto permute = [&](auto& v, std::size_t per_node) {
+      auto old = v;
+      const std::size_t block = per_node * npf;
+      for (std::size_t to = 0; to < perm.size(); ++to)
+        std::copy_n(old.begin() + perm[to] * block, block, v.begin() + to * block);
+    };
+    permute(fm.x0, 3);
+    permute(fm.mass, 1);
+    permute(fm.elem, 1);
+    permute(fm.w, 4);
+    permute(fm.axis, 3);
+    permute(fm.area, 1);
+  }
   // Segments: consecutive nodes of each fibre; the rest length is the initial distance computed
   // as rod_force computes the current one, so an unloaded fibre carries exactly zero force.
-  const std::size_t npf = set.nodes_per_fiber();
   for (std::size_t fi = 0; fi < set.count(); ++fi)
     for (int j = 0; j < n; ++j) {
       const std::int32_t a = static_cast<std::int32_t>(fi * npf + j), b = a + 1;
