@@ -60,6 +60,19 @@ inline double closest_point_weights(const double* p, const double* a, const doub
   return d;
 }
 
+// Coulomb friction of a contact spring (faceted and ogive contact): the tangential force fs
+// carried between steps follows the face (its normal part dropped), grows by k times the
+// tangential slip of this step, and is capped at cap = mu F_n. Returns the work of the slip.
+inline double coulomb_friction(double fs[3], const double n[3], const double vr[3], double vn,
+                               double k, double dt, double cap) {
+  const double fsn = fs[0] * n[0] + fs[1] * n[1] + fs[2] * n[2];
+  for (int i = 0; i < 3; ++i) fs[i] += -fsn * n[i] - k * (vr[i] - vn * n[i]) * dt;
+  const double mag = std::sqrt(fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]);
+  if (mag <= cap) return 0.0;
+  for (int i = 0; i < 3; ++i) fs[i] *= cap / mag;
+  return cap * (mag - cap) / k;
+}
+
 }  // namespace
 
 void ProjectileContact::setup(const std::vector<std::int32_t>& faces,
@@ -256,16 +269,8 @@ double ProjectileContact::apply(const double* x, const double* v, double dt, dou
         for (int c = 0; c < 3; ++c) vf += bw[c] * v[3 * faces_[3 * best + c] + i];
         vr[i] = v[3 * node + i] - vf;
       }
-      double vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
-      double fsn = fsi[0] * n[0] + fsi[1] * n[1] + fsi[2] * n[2];
-      for (int i = 0; i < 3; ++i) fsi[i] += -fsn * n[i] - k * (vr[i] - vn * n[i]) * dt;
-      double mag = std::sqrt(fsi[0] * fsi[0] + fsi[1] * fsi[1] + fsi[2] * fsi[2]);
-      double cap = mu * Fn;
-      if (mag > cap) {
-        double slip = (mag - cap) / k;
-        friction_work += cap * slip;
-        for (int i = 0; i < 3; ++i) fsi[i] *= cap / mag;
-      }
+      const double vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
+      friction_work += coulomb_friction(fsi, n, vr, vn, k, dt, mu * Fn);
       for (int i = 0; i < 3; ++i) F[i] += fsi[i];
     } else {
       fsi[0] = fsi[1] = fsi[2] = 0.0;
@@ -366,14 +371,7 @@ double ProjectileContact::apply_ogive(const double* x0, const double* u, const d
       double F[3] = {Fn * n[0], Fn * n[1], Fn * n[2]};
       if (mu > 0) {
         // Coulomb friction: incremental tangential spring against the relative slip, capped.
-        const double fsn = fsi[0] * n[0] + fsi[1] * n[1] + fsi[2] * n[2];
-        for (int i = 0; i < 3; ++i) fsi[i] += -fsn * n[i] - k * (vr[i] - vn * n[i]) * dt;
-        const double mag = std::sqrt(fsi[0] * fsi[0] + fsi[1] * fsi[1] + fsi[2] * fsi[2]);
-        const double cap = mu * Fn;
-        if (mag > cap) {
-          friction_work += cap * (mag - cap) / k;
-          for (int i = 0; i < 3; ++i) fsi[i] *= cap / mag;
-        }
+        friction_work += coulomb_friction(fsi, n, vr, vn, k, dt, mu * Fn);
         for (int i = 0; i < 3; ++i) F[i] += fsi[i];
       } else {
         fsi[0] = fsi[1] = fsi[2] = 0.0;

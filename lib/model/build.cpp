@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/permute.hpp"
 #include "interface/semi_spring.hpp"
 #include "model/model.hpp"
 
@@ -54,18 +55,13 @@ void reorder_virtual_surfaces(Model& m) {
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return m.vs_elems[2 * a] < m.vs_elems[2 * b];
   });
-  auto permute = [&](auto& v, std::size_t w) {
-    auto old = v;
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t k = 0; k < w; ++k) v[w * i + k] = old[w * order[i] + k];
-  };
-  permute(m.vs_nodes, 6);
-  permute(m.vs_orig_nodes, 3);
-  permute(m.vs_elems, 2);
-  permute(m.vs_area, 1);
-  permute(m.vs_normal, 3);
-  permute(m.vs_kn, 1);
-  permute(m.vs_ks, 1);
+  permute_rows(m.vs_nodes, order, 6);
+  permute_rows(m.vs_orig_nodes, order, 3);
+  permute_rows(m.vs_elems, order, 2);
+  permute_rows(m.vs_area, order, 1);
+  permute_rows(m.vs_normal, order, 3);
+  permute_rows(m.vs_kn, order, 1);
+  permute_rows(m.vs_ks, order, 1);
 }
 
 void morton_sort(const TetMesh& mesh, std::vector<std::int32_t>& tets) {

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "core/permute.hpp"
 #include "fiber/fiber_file.hpp"
 #include "fiber/insertion.hpp"
 #include "io/xdmf.hpp"
@@ -159,18 +160,13 @@ FiberModel build_fiber_model(const Model& model, const std::string& path) {
     std::stable_sort(perm.begin(), perm.end(), [&](std::size_t a, std::size_t b) {
       return fm.elem[a * npf] < fm.elem[b * npf];
     });
-    auto permute = [&](auto& v, std::size_t per_node) {
-      auto old = v;
-      const std::size_t block = per_node * npf;
-      for (std::size_t to = 0; to < perm.size(); ++to)
-        std::copy_n(old.begin() + perm[to] * block, block, v.begin() + to * block);
-    };
-    permute(fm.x0, 3);
-    permute(fm.mass, 1);
-    permute(fm.elem, 1);
-    permute(fm.w, 4);
-    permute(fm.axis, 3);
-    permute(fm.area, 1);
+    // A row is a whole fibre: npf consecutive nodes.
+    permute_rows(fm.x0, perm, 3 * npf);
+    permute_rows(fm.mass, perm, npf);
+    permute_rows(fm.elem, perm, npf);
+    permute_rows(fm.w, perm, 4 * npf);
+    permute_rows(fm.axis, perm, 3 * npf);
+    permute_rows(fm.area, perm, npf);
   }
   // Segments: consecutive nodes of each fibre; the rest length is the initial distance computed
   // as rod_force computes the current one, so an unloaded fibre carries exactly zero force.
