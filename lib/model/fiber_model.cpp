@@ -272,6 +272,8 @@ std::vector<std::string> write_fibers_xdmf(const std::string& h5_path, const std
   if (f.has(fs::kFinalU)) {
     d.attribute("displacement", Center::Node, xdmf::ref(f, name, fs::kFinalU, 3, x.rows()));
     d.attribute("pulled_out", Center::Node, xdmf::ref(f, name, fs::kFinalPulled, 0, x.rows()));
+    if (f.has(fs::kFinalReleased))
+      d.attribute("released", Center::Node, xdmf::ref(f, name, fs::kFinalReleased, 0, x.rows()));
     d.attribute("bond_fn", Center::Node, xdmf::ref(f, name, fs::kFinalFn, 0, x.rows()));
     d.attribute("broken", Center::Cell, xdmf::ref(f, name, fs::kFinalBroken, 0, seg.rows()));
     d.attribute("axial_force", Center::Cell, xdmf::ref(f, name, fs::kFinalSegN, 0, seg.rows()));

@@ -35,6 +35,7 @@ inline const char* kFinalFn = "/final/fibers/bond_fn";            // double (nf)
 inline const char* kFinalFs = "/final/fibers/bond_fs";            // double (nf, 3): F_s, N
 inline const char* kFinalBroken = "/final/fibers/segment_broken"; // uint8 (ns)
 inline const char* kFinalSegN = "/final/fibers/segment_force";    // double (ns): axial N, tension +, N
+inline const char* kFinalReleased = "/final/fibers/released";     // uint8 (nf): insertion element eroded
 }  // namespace fiber_schema
 
 struct FiberModel {

@@ -50,6 +50,7 @@ void FiberCoupling::setup(const Model& m, double beta) {
   bf_.assign(3 * nf_, 0.0);
   inv_mass_.resize(nf_);
   bond_.assign(nf_, fiber::initial_bond_state(fm.material));
+  released_.assign(nf_, 0);
   for (std::size_t k = 0; k < nf_; ++k) inv_mass_[k] = 1.0 / fm.mass[k];
   rp_.resize(ns_);
   for (std::size_t s = 0; s < ns_; ++s) rp_[s] = fiber::rod_params(fm.material, fm.diameter, fm.seg_length[s]);
@@ -124,7 +125,8 @@ void FiberCoupling::drive(std::size_t k, const double vel[3]) {
   for (int d = 0; d < 3; ++d) drive_v_[3 * k + d] = vel[d];
 }
 
-double FiberCoupling::forces(const double* u, const double* v, const double* sig, double dt, double* f) {
+double FiberCoupling::forces(const double* u, const double* v, const double* sig, const std::uint8_t* alive,
+                             double dt, double* f) {
   (void)u;  // the block nodes enter through their increments v dt only
   const std::int64_t nfib = static_cast<std::int64_t>(nfib_);
   const int npf = npf_, nseg = npf_ - 1;
@@ -143,6 +145,18 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
     for (int j = 0; j < npf; ++j) {
       const std::size_t k = k0 + j;
       const std::int32_t e = elem[k];
+      if (released_[k] || (alive && !alive[e])) {
+        // Released (erosion of the insertion element): no insertion springs from now on.
+        if (!released_[k]) {
+          released_[k] = 1;
+          bond_[k].fn = 0.0;
+          bond_[k].fs[0] = bond_[k].fs[1] = bond_[k].fs[2] = 0.0;
+          bond_[k].cohesion = 0.0;
+        }
+        double* fi = &item_f_[3 * static_cast<std::size_t>(item_of_[k])];
+        for (int d = 0; d < 3; ++d) bf_[3 * k + d] = ff_[3 * k + d] = fi[d] = 0.0;
+        continue;
+      }
       const double* ve = v + 12 * static_cast<std::size_t>(e);  // element e owns nodes 4e..4e+3
       // sum_i w_i du_i (Eq. 23), interpolated from the velocities (linear: the same as from v dt).
       const double* vi[4] = {ve, ve + 3, ve + 6, ve + 9};
@@ -263,6 +277,12 @@ std::int64_t FiberCoupling::pulled_out() const {
   return n;
 }
 
+std::int64_t FiberCoupling::released() const {
+  std::int64_t n = 0;
+  for (auto r : released_) n += r != 0;
+  return n;
+}
+
 std::int64_t FiberCoupling::broken_segments() const {
   std::int64_t n = 0;
   for (auto b : seg_broken_) n += b != 0;
@@ -288,6 +308,7 @@ void FiberCoupling::write_state(h5::File& f, const std::string& g) const {
   f.write(g + "/bond_force", bf_, 3);
   f.write(g + "/segment_broken", seg_broken_);
   f.write(g + "/segment_force", seg_n_);
+  f.write(g + "/released", released_);
 }
 
 void FiberCoupling::read_state(const h5::File& f, const std::string& g) {
@@ -313,6 +334,9 @@ void FiberCoupling::read_state(const h5::File& f, const std::string& g) {
   read("bond_force", bf_, 3 * nf_);
   read("segment_broken", seg_broken_, ns_);
   read("segment_force", seg_n_, ns_);
+  // Checkpoints written before the release on erosion have no such column: none released.
+  if (f.has(g + "/released")) read("released", released_, nf_);
+  else released_.assign(nf_, 0);
   for (std::size_t k = 0; k < nf_; ++k) {
     bond_[k].fn = fn[k];
     for (int d = 0; d < 3; ++d) bond_[k].fs[d] = fsv[3 * k + d];
@@ -337,7 +361,9 @@ void FiberCoupling::write_final(h5::File& f) const {
   f.write(fs::kFinalFs, fsv, 3);
   f.write(fs::kFinalBroken, seg_broken_);
   f.write(fs::kFinalSegN, seg_n_);
+  f.write(fs::kFinalReleased, released_);
   f.set_attr(fs::kFinal, "pulled_out", pulled_out());
+  f.set_attr(fs::kFinal, "released", released());
   f.set_attr(fs::kFinal, "broken_segments", broken_segments());
   f.set_attr(fs::kFinal, "kinetic_energy", kinetic_energy());
   f.set_attr(fs::kFinal, "stored_energy", stored_energy());

@@ -42,7 +42,12 @@ class FiberCoupling {
   /// Computes the coupling and rod forces for this step from the block nodes' displacement u and
   /// velocity v (3 per block node), the element stresses sig (6 per element), and adds the
   /// reactions to the block-node forces f. Returns the work done on the fibre springs this step.
-  double forces(const double* u, const double* v, const double* sig, double dt, double* f);
+  /// alive (1 per element, may be null: all alive): a fibre node whose insertion element is
+  /// eroded is released, for good: the concrete that held it is gone, so its insertion springs
+  /// drop their force (their stored energy counts as dissipated) and carry nothing from then on;
+  /// the node stays joined to its fibre by the rods.
+  double forces(const double* u, const double* v, const double* sig, const std::uint8_t* alive,
+                double dt, double* f);
   /// Advances the fibre nodes (Eq. 17-19) with the forces of this step. UnstableError if a fibre
   /// node's displacement is no longer finite.
   void integrate(double dt);
@@ -51,6 +56,7 @@ class FiberCoupling {
   double stored_energy() const;
   std::int64_t pulled_out() const;       ///< fibre nodes that have pulled out (Eq. 27)
   std::int64_t broken_segments() const;  ///< fibre segments broken in tension
+  std::int64_t released() const;         ///< fibre nodes released by the erosion of their element
   /// Checkpoint and final state (groups of a run or checkpoint file).
   void write_state(h5::File& f, const std::string& group) const;
   void read_state(const h5::File& f, const std::string& group);
@@ -83,6 +89,7 @@ class FiberCoupling {
   std::vector<double> bf_;            // 3 per fibre node: spring force on the node this step
   std::vector<double> inv_mass_;
   std::vector<fiber::BondState> bond_;
+  std::vector<std::uint8_t> released_;  // per fibre node: 1 once its insertion element is eroded
   std::vector<fiber::RodParams> rp_;  // per segment
   std::vector<std::uint8_t> seg_broken_;
   std::vector<double> seg_n_;         // per segment: axial force of this step

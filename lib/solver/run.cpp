@@ -19,11 +19,12 @@ namespace cdem {
 
 namespace {
 
-constexpr int kCols = 17;
+constexpr int kCols = 20;
 const char* kColumns =
     "t,depth,velocity,kinetic,elastic,spring,contact,plastic,damping,interface,friction,"
-    "energy_error,broken_springs,crack_faces,eroded,contacts,max_penetration";
-const char* kUnits = "s,m,m/s,J,J,J,J,J,J,J,J,1,1,1,1,1,m";
+    "energy_error,broken_springs,crack_faces,eroded,contacts,max_penetration,"
+    "fibers_pulled_out,fiber_segments_broken,fibers_released";
+const char* kUnits = "s,m,m/s,J,J,J,J,J,J,J,J,1,1,1,1,1,m,1,1,1";
 
 struct Recorder {
   std::vector<double> history;      // kCols per row
@@ -46,7 +47,10 @@ void record_row(const Solver& s, Recorder& r) {
                              static_cast<double>(s.broken_springs()),
                              static_cast<double>(s.crack_faces()),
                              static_cast<double>(s.eroded_elements()),
-                             static_cast<double>(s.contact().active()), s.contact().max_penetration()};
+                             static_cast<double>(s.contact().active()), s.contact().max_penetration(),
+                             static_cast<double>(s.fibers().pulled_out()),
+                             static_cast<double>(s.fibers().broken_segments()),
+                             static_cast<double>(s.fibers().released())};
   r.history.insert(r.history.end(), row, row + kCols);
 }
 
@@ -135,10 +139,12 @@ void read_recorder(const h5::File& f, Recorder& r) {
   }
 }
 
-void write_checkpoint(const std::string& path, const Solver& s, const Recorder& r) {
+// wall: the run's wall time up to now, s, over all its resumed parts (the summary's total).
+void write_checkpoint(const std::string& path, const Solver& s, const Recorder& r, double wall) {
   h5::AtomicFile af(path);
   schema::write_provenance(af.file(), "checkpoint", "cdem-run");
   write_state(af.file(), "/state", s.state());
+  af.file().set_attr("/state", "wall_seconds", wall);
   s.fibers().write_state(af.file(), "/state/fibers");
   write_recorder(af.file(), r, true);
   af.commit();
@@ -186,8 +192,10 @@ void write_run(const std::string& path, const Model& model, const Solver& s, con
   if (s.fibers().active()) {
     f.set_attr("/summary", "fibers_pulled_out", s.fibers().pulled_out());
     f.set_attr("/summary", "fiber_segments_broken", s.fibers().broken_segments());
+    f.set_attr("/summary", "fibers_released", s.fibers().released());
   }
   f.set_attr("/summary", "wall_seconds", sum.wall_seconds);
+  f.set_attr("/summary", "resumed_at_step", sum.resumed_at_step);
   f.set_attr("/summary", "grind_ns_per_element_step", sum.grind_ns);
   f.set_attr("/summary", "grind_phases_ns", sum.phases);
   f.set_attr("/summary", "threads", static_cast<std::int64_t>(omp_get_max_threads()));
@@ -205,6 +213,7 @@ RunSummary run_model(const Model& model, const RunParams& params, const std::str
   Solver solver(model, params);
   Recorder rec;
   const std::string ckpt = out_path + ".ckpt.h5";
+  double wall_before = 0;  // s: the wall time of the parts of a resumed run before this one
   if (resume) {
     if (!std::filesystem::exists(ckpt)) throw InputError(ckpt + ": no checkpoint to resume from");
     h5::File f = h5::File::open(ckpt);
@@ -212,6 +221,8 @@ RunSummary run_model(const Model& model, const RunParams& params, const std::str
     read_state(f, "/state", solver.state());
     solver.fibers().read_state(f, "/state/fibers");
     read_recorder(f, rec);
+    // Checkpoints from before the wall time was kept count from the resume.
+    wall_before = f.has_attr("/state", "wall_seconds") ? f.attr_double("/state", "wall_seconds") : 0.0;
   } else {
     record_row(solver, rec);
     record_frame(solver, rec);
@@ -253,7 +264,8 @@ RunSummary run_model(const Model& model, const RunParams& params, const std::str
         while (rec.next_frame <= st.time) rec.next_frame += params.frame_interval;
       }
       if (params.checkpoint_every > 0 && st.step % params.checkpoint_every == 0)
-        write_checkpoint(ckpt, solver, rec);
+        write_checkpoint(ckpt, solver, rec,
+                         wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       if (progress.active() && st.step % 50 == 0) {
         double el = progress.elapsed_seconds();
         char extra[160];
@@ -284,9 +296,11 @@ RunSummary run_model(const Model& model, const RunParams& params, const std::str
   sum.depth = solver.tip_depth();
   sum.max_depth = rec.max_depth;
   sum.energy_error = rec.max_error;
-  sum.wall_seconds = std::chrono::duration<double>(t1 - t0).count();
+  const double wall_here = std::chrono::duration<double>(t1 - t0).count();
+  sum.wall_seconds = wall_before + wall_here;  // the whole run's, over its resumed parts
+  sum.resumed_at_step = step0;
   const double esteps = static_cast<double>(st.step - step0) * static_cast<double>(model.num_elems());
-  sum.grind_ns = esteps > 0 ? 1e9 * sum.wall_seconds / esteps : 0.0;
+  sum.grind_ns = esteps > 0 ? 1e9 * wall_here / esteps : 0.0;  // this part's steps
   {
     char buf[64];
     for (int ph = 0; ph < Solver::kPhaseCount; ++ph) {

@@ -14,8 +14,9 @@ struct RunSummary {
   double depth = 0;              ///< m, final tip depth
   double max_depth = 0;          ///< m, deepest tip position reached
   double energy_error = 0;       ///< max |E_total - E_0| / E_0 over the run
-  double wall_seconds = 0;
-  double grind_ns = 0;           ///< ns per element-step
+  double wall_seconds = 0;       ///< the whole run's, summed over its resumed parts
+  std::int64_t resumed_at_step = 0;  ///< 0, or the checkpoint's step this part started from
+  double grind_ns = 0;           ///< ns per element-step of this part
   std::string stop_reason;
   std::int64_t broken_springs = 0, crack_faces = 0, eroded = 0;
   std::string phases;            ///< ns per element-step of each phase, "name=value ..."

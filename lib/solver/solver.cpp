@@ -423,6 +423,9 @@ double Solver::estimate_dt() {
   // A symmetry spring ties a node to the plane with 2 kn (it opens by twice the node's motion).
   for (std::size_t s = 0; s < m_.num_sym(); ++s)
     for (int q = 0; q < 3; ++q) ksum[m_.sym_nodes[3 * s + q]] += 2.0 * m_.sym_kn[s];
+  // The fibres' insertion springs pull on their element's nodes too: their share adds to the
+  // node's row sum (Weyl), so a block node is bounded with everything that acts on it.
+  fibers_.add_block_stiffness(ksum.data());
   const double kc = contact_.max_stiffness();
   // The damping ratio at a node's highest frequency: the elements carry beta, the springs
   // beta / f (spring_forces); take the element's share of omega^2 as its weight.
@@ -467,7 +470,7 @@ void Solver::step() {
   spring_forces();
   symmetry_forces();
   auto t2 = clock::now();
-  if (fibers_.active()) work_local_[kWorkFiber] += fibers_.forces(s_.u.data(), s_.v.data(), s_.sig.data(), dt_, f_.data());
+  if (fibers_.active()) work_local_[kWorkFiber] += fibers_.forces(s_.u.data(), s_.v.data(), s_.sig.data(), s_.alive.data(), dt_, f_.data());
   auto t3 = clock::now();
   contact_forces();
   auto t4 = clock::now();

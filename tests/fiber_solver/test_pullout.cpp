@@ -4,7 +4,9 @@
 // fibre held by a strong bond breaks its segment at sigma_t pi D^2 / 4.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "../common/tool_runner.hpp"
 #include "frc_fixtures.hpp"
@@ -137,4 +139,47 @@ TEST(FiberSolver, SegmentBreaksAtTensileStrengthTimesArea) {
   EXPECT_EQ(fc.segment_force(0), 0.0) << "a broken segment carries nothing";
   EXPECT_EQ(fc.broken_segments(), 1);
   EXPECT_EQ(fc.pulled_out(), 0);
+}
+
+// Erosion removes the concrete around a fibre node: the node is released, its insertion springs
+// drop to zero and hand nothing to the eroded element's nodes; the other nodes keep their bond.
+TEST(FiberSolver, ErodedInsertionElementReleasesItsFibreNode) {
+  test::ScratchDir dir("fibsolve-release");
+  fiber::FiberMaterial mat;  // Table 2
+  PullOutCase c(mat, dir.path.string());
+  const Model& m = c.model;
+  FiberCoupling fc;
+  fc.setup(m, 0.0);
+  const std::size_t nn = m.num_nodes(), ne = m.num_elems();
+  std::vector<double> u(3 * nn, 0.0), v(3 * nn, 0.0), sig(6 * ne, 0.0), f(3 * nn, 0.0);
+  std::vector<std::uint8_t> alive(ne, 1);
+  const double dt = 1e-8, vel[3] = {-kDrive, 0, 0};
+  fc.drive(0, vel);
+  fc.drive(2, vel);
+  for (int k = 0; k < 20; ++k) {  // 0.2 um of slip: elastic, far below C / k_n = 0.5 mm
+    std::fill(f.begin(), f.end(), 0.0);
+    fc.forces(u.data(), v.data(), sig.data(), alive.data(), dt, f.data());
+    fc.integrate(dt);
+  }
+  ASSERT_GT(std::abs(fc.bond(0).fn), 0.0);
+  ASSERT_EQ(fc.released(), 0);
+  const std::int32_t e0 = m.fibers.elem[0], e2 = m.fibers.elem[2];
+  ASSERT_NE(e0, e2) << "the test needs the fibre's ends in different elements";
+  const double fn2 = fc.bond(2).fn;
+  const std::int64_t in_e0 = std::count(m.fibers.elem.begin(), m.fibers.elem.end(), e0);
+  alive[e0] = 0;
+  std::fill(f.begin(), f.end(), 0.0);
+  fc.forces(u.data(), v.data(), sig.data(), alive.data(), dt, f.data());
+  EXPECT_EQ(fc.released(), in_e0);
+  EXPECT_EQ(fc.bond(0).fn, 0.0);
+  for (int d = 0; d < 3; ++d) EXPECT_EQ(fc.bond_force(0)[d], 0.0);
+  for (int r = 0; r < 12; ++r) EXPECT_EQ(f[12 * e0 + r], 0.0) << "a reaction on the eroded element";
+  EXPECT_NE(fc.bond(2).fn, 0.0);
+  EXPECT_LT(std::abs(fc.bond(2).fn), std::abs(fn2) * 1.2) << "the other end keeps its own bond";
+  EXPECT_EQ(fc.pulled_out(), 0) << "a release is not a pull-out";
+  // For good: the element's nodes moving again does not reload the released node.
+  alive[e0] = 1;
+  fc.forces(u.data(), v.data(), sig.data(), alive.data(), dt, f.data());
+  EXPECT_EQ(fc.bond(0).fn, 0.0);
+  EXPECT_EQ(fc.released(), in_e0);
 }
