@@ -69,6 +69,40 @@ inline double elastic_energy(const double* s, double K, double G) {
   return 0.5 * p * p / K + ss / (4.0 * G);
 }
 
+/// The end of an element's step, shared by element_kernel and the solver's vectorised pass
+/// (which must stay bit-identical to it): the damping stress sd = beta (lam tr(D) I + 2 G D)
+/// (Eq. 18, C = beta K: beta times the elastic stress rate), the stress and damping work of the
+/// step V sig : deps and V sd : deps, and the nodal forces f_k = -V (sig + sd) grad N_k.
+/// D: the strain rate (6, Voigt: xx yy zz xy yz zx), deps = D dt, sig: the updated stress.
+__attribute__((always_inline)) inline void damped_nodal_forces(
+    const ElasticConsts& ec, double beta, const double D[6], const double deps[6], const double sig[6],
+    double vol, const double grad[4][3], double* fe, double& work, double& damping_work) {
+  const double lam = ec.K - 2.0 * ec.G / 3.0;
+  const double trD = D[0] + D[1] + D[2];
+  double sd[6];
+  for (int q = 0; q < 3; ++q) sd[q] = beta * (lam * trD + 2.0 * ec.G * D[q]);
+  for (int q = 3; q < 6; ++q) sd[q] = beta * 2.0 * ec.G * D[q];
+  double pw = 0, dw = 0;
+  for (int q = 0; q < 3; ++q) {
+    pw += sig[q] * deps[q];
+    dw += sd[q] * deps[q];
+  }
+  for (int q = 3; q < 6; ++q) {
+    pw += 2.0 * sig[q] * deps[q];
+    dw += 2.0 * sd[q] * deps[q];
+  }
+  work = vol * pw;
+  damping_work = vol * dw;
+  const double t[6] = {sig[0] + sd[0], sig[1] + sd[1], sig[2] + sd[2],
+                       sig[3] + sd[3], sig[4] + sd[4], sig[5] + sd[5]};
+  for (int k = 0; k < 4; ++k) {
+    const double* g = grad[k];
+    fe[3 * k + 0] = -vol * (t[0] * g[0] + t[3] * g[1] + t[5] * g[2]);
+    fe[3 * k + 1] = -vol * (t[3] * g[0] + t[1] * g[1] + t[4] * g[2]);
+    fe[3 * k + 2] = -vol * (t[5] * g[0] + t[4] * g[1] + t[2] * g[2]);
+  }
+}
+
 /// x0, u, v: 12 values (4 nodes x 3) of the element's nodes; dm0inv: the inverse of the initial
 /// edge matrix (9, row-major); erode: the total-strain norm beyond which the element is eroded
 /// (0: never, an inverted element is then an error); sig: 6 stress components (in/out);
@@ -150,31 +184,7 @@ inline ElementResult element_kernel(const double* x0, const double* u, const dou
   } else {
     elastic_update(ec.K, ec.G, sig, deps);
   }
-  // Damping stress (Eq. 18, C = beta K): beta times the elastic stress rate.
-  const double lam = ec.K - 2.0 * ec.G / 3.0;
-  const double trD = D[0] + D[1] + D[2];
-  double sd[6];
-  for (int q = 0; q < 3; ++q) sd[q] = beta * (lam * trD + 2.0 * ec.G * D[q]);
-  for (int q = 3; q < 6; ++q) sd[q] = beta * 2.0 * ec.G * D[q];
-  double pw = 0, dw = 0;
-  for (int q = 0; q < 3; ++q) {
-    pw += sig[q] * deps[q];
-    dw += sd[q] * deps[q];
-  }
-  for (int q = 3; q < 6; ++q) {
-    pw += 2.0 * sig[q] * deps[q];
-    dw += 2.0 * sd[q] * deps[q];
-  }
-  r.work = vol * pw;
-  r.damping_work = vol * dw;
-  const double t[6] = {sig[0] + sd[0], sig[1] + sd[1], sig[2] + sd[2],
-                       sig[3] + sd[3], sig[4] + sd[4], sig[5] + sd[5]};
-  for (int k = 0; k < 4; ++k) {
-    const double* g = grad[k];
-    fe[3 * k + 0] = -vol * (t[0] * g[0] + t[3] * g[1] + t[5] * g[2]);
-    fe[3 * k + 1] = -vol * (t[3] * g[0] + t[1] * g[1] + t[4] * g[2]);
-    fe[3 * k + 2] = -vol * (t[5] * g[0] + t[4] * g[1] + t[2] * g[2]);
-  }
+  damped_nodal_forces(ec, beta, D, deps, sig, vol, grad, fe, r.work, r.damping_work);
   return r;
 }
 

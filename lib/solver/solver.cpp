@@ -105,7 +105,6 @@ __attribute__((target_clones("avx2", "default"))) void elements_elastic(
   const double tan_phi = plastic ? mc->tan_phi : 0.0;
   const double N_phi = plastic ? mc->N_phi : 1.0, sqrt_N_phi = plastic ? mc->sqrt_N_phi : 1.0;
   const double pc_inv_kappa = plastic ? mc->pc_inv_kappa : 0.0;
-  const double lam = ec.K - 2.0 * ec.G / 3.0, g2d = 2.0 * ec.G;
   double wp = 0, wdmp = 0;
 #pragma omp simd reduction(+ : wp, wdmp)
   for (std::int64_t e = e0; e < e1; ++e) {
@@ -185,30 +184,12 @@ __attribute__((target_clones("avx2", "default"))) void elements_elastic(
       const bool elastic = (room > 0.0) & ((2.0 / 3.0) * ss < room * room * (1.0 - 1e-10));
       sl |= !elastic;
     }
-    double sd[6];
-    const double trD = D[0] + D[1] + D[2];
-    for (int q = 0; q < 3; ++q) sd[q] = beta * (lam * trD + g2d * D[q]);
-    for (int q = 3; q < 6; ++q) sd[q] = beta * 2.0 * ec.G * D[q];
-    double pw = 0, dw = 0;
-    for (int q = 0; q < 3; ++q) {
-      pw += st[q] * deps[q];
-      dw += sd[q] * deps[q];
-    }
-    for (int q = 3; q < 6; ++q) {
-      pw += 2.0 * st[q] * deps[q];
-      dw += 2.0 * sd[q] * deps[q];
-    }
-    const double t[6] = {st[0] + sd[0], st[1] + sd[1], st[2] + sd[2], st[3] + sd[3], st[4] + sd[4], st[5] + sd[5]};
-    double* fe = f + 12 * e;
-    for (int k = 0; k < 4; ++k) {
-      fe[3 * k + 0] = -vol * (t[0] * g[k][0] + t[3] * g[k][1] + t[5] * g[k][2]);
-      fe[3 * k + 1] = -vol * (t[3] * g[k][0] + t[1] * g[k][1] + t[4] * g[k][2]);
-      fe[3 * k + 2] = -vol * (t[5] * g[k][0] + t[4] * g[k][1] + t[2] * g[k][2]);
-    }
+    double pw, dw;
+    damped_nodal_forces(ec, beta, D, deps, st, vol, g, f + 12 * e, pw, dw);
     for (int q = 0; q < 6; ++q) se[q] = sl ? se[q] : st[q];
     slow[e - e0] = sl;
-    wp += sl ? 0.0 : vol * pw;
-    wdmp += sl ? 0.0 : vol * dw;
+    wp += sl ? 0.0 : pw;
+    wdmp += sl ? 0.0 : dw;
   }
   w[0] += wp;
   w[1] += wdmp;
