@@ -48,6 +48,12 @@ check_sample() {  # DIR NAME CASE
   status=$(info "$d/run.h5" status) depth=$(info "$d/run.h5" depth_mm) steps=$(info "$d/run.h5" steps)
   [ "$status" = complete ] && ok "$n: run complete ($(info "$d/run.h5" stop_reason), $steps steps)" || bad "$n: run status '$status'"
   gt "$depth" 0 && ok "$n: projectile moved into the target ($depth mm)" || bad "$n: depth_mm '$depth'"
+  [ ! -e "$d/run.h5.ckpt.h5" ] && ok "$n: no checkpoint left after the finished run" || bad "$n: run.h5.ckpt.h5 left behind"
+  if has_fibres "$c"; then
+    local rel
+    rel=$(info "$d/run.h5" fibers_released)
+    [ -n "$rel" ] && ok "$n: fibre counts (pulled out $(info "$d/run.h5" fibers_pulled_out), broken $(info "$d/run.h5" fiber_segments_broken), released $rel)" || bad "$n: fibre counts in the run summary"
+  fi
   local rows last
   rows=$(($(wc -l < "$d/depth.csv" 2> /dev/null || echo 1) - 1))
   last=$(tail -1 "$d/depth.csv" 2> /dev/null | cut -d, -f2)
@@ -87,6 +93,11 @@ for e in "${ensembles[@]}"; do
     fibres+=("$(info "$d/s$s/fibers.h5" seed)")
     files=$((files + 1))
   done
+  # Sample 1 is the single case's run when the models match (reuse-run, Makefile.cases).
+  reuse=$(kv "cases/$e/case.ini" reuse-run | sed 's/[[:space:]]*;.*//')
+  if [ -n "$reuse" ]; then
+    cmp -s "$d/s1/run.h5" "$out/$reuse/run.h5" && ok "$e: sample 1 is $reuse's run" || bad "$e: sample 1 is not $reuse's run"
+  fi
   # The samples share the mesh and differ in their fibres' seed.
   uniq=$(printf '%s\n' "${fibres[@]}" | sort -u | wc -l)
   [ "$uniq" -eq "$files" ] && ok "$e: $files samples with distinct fibre seeds" || bad "$e: fibre seeds ${fibres[*]}"
@@ -98,7 +109,7 @@ done
 # The report: every section, the figures it links, and ours filled in the depth rows.
 if [ -s "$report" ]; then
   for h in "Penetration depth" "Main-crack surface area" "Table 4" "R = 0.9" "impacted face" \
-           "Mesh convergence" "ensembles' samples" "numerical parameters" "Figures"; do
+           "Mesh convergence" "ensembles' samples" "The fibres" "numerical parameters" "Figures"; do
     grep -q "^## .*$h" "$report" && ok "report: section '$h'" || bad "report: section '$h'"
   done
   dir=$(dirname "$report")

@@ -313,6 +313,27 @@ void ensemble_section(std::ostream& o, const PaperCases& pc) {
   o << t.str() << "\n";
 }
 
+// The fibres of every FRC run: how many, and what happened to them (Sec. 3.4: pull-out Eq. 25-27,
+// breakage; released: the insertion element eroded, docs/fibers.md). Counts are fibre nodes for
+// pull-out and release, segments for breakage.
+void fiber_section(std::ostream& o, const PaperCases& pc) {
+  const auto frc = present({ptr(pc.frc1), ptr(pc.frc3), ptr(pc.frc2), ptr(pc.ens1), ptr(pc.ens3)});
+  if (frc.empty()) return;
+  o << "## The fibres (Sec. 3.3-3.4)\n\n"
+       "The paper gives no counts; these say what the coupling did in each run: fibre nodes "
+       "pulled out (Eq. 27), fibre segments broken in tension, fibre nodes released because "
+       "their insertion element eroded.\n\n";
+  Table t({"case", "fibres", "fibre nodes", "pulled out", "segments broken", "released", "run ended"});
+  for (const CaseData* c : frc)
+    for (const auto& s : c->samples)
+      t.row({"`" + c->name + "`" + (c->ensemble ? " s" + std::to_string(s.seed) : ""),
+             s.fibers ? fmt(s.fibers->number("fibers"), 7) : kNone,
+             s.fibers ? fmt(s.fibers->maybe("fiber_nodes"), 7) : kNone,
+             fmt(s.run.maybe("fibers_pulled_out"), 7), fmt(s.run.maybe("fiber_segments_broken"), 7),
+             fmt(s.run.maybe("fibers_released"), 7), run_end(s)});
+  o << t.str() << "\n";
+}
+
 // Numerical (not material) keys of the case files: one documented set for all cases.
 void numerics_section(std::ostream& o, const std::vector<const CaseData*>& all) {
   o << "## Runs and numerical parameters\n\n";
@@ -407,6 +428,7 @@ std::string render_paper_report(const PaperCases& pc, const ReportOptions& opt) 
   face_section(o, pc);
   mesh_section(o, pc);
   ensemble_section(o, pc);
+  fiber_section(o, pc);
   std::vector<const CaseData*> all = present({ptr(pc.plain), ptr(pc.frc1), ptr(pc.frc3), ptr(pc.frc2),
                                               ptr(pc.ens1), ptr(pc.ens3)});
   for (const auto& c : pc.mesh_study) all.push_back(&c);
