@@ -1,10 +1,15 @@
 #include "solver/fiber_coupling.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
+#include <cstring>
 #include <type_traits>
 
 #include "core/error.hpp"
+#include "fiber/coupling_block.hpp"
 #include "model/model.hpp"
 
 namespace cdem {
@@ -12,6 +17,15 @@ namespace cdem {
 namespace fs = fiber_schema;
 
 namespace {
+
+// Two doubles, for the reaction gather (GCC/Clang vector extension: lane-wise IEEE operations).
+typedef double v2d __attribute__((vector_size(16)));
+
+// Fibre nodes per block of forces() (about 1000: the block's scratch, 120 kB, and its share of
+// the fibre arrays stay in L2; longer bursts per array than smaller blocks).
+constexpr int kBlockNodes = 1024;
+// How far ahead (fibre nodes, items) the two gathers ask for their random data.
+constexpr std::size_t kPrefetch = 32;
 
 // omega raised so that 2 / omega is the stable step with stiffness damping xi = beta omega / 2:
 // dt = (2 / omega)(sqrt(1 + xi^2) - xi) (practice.md).
@@ -49,7 +63,12 @@ void FiberCoupling::setup(const Model& m, double beta) {
   ff_.assign(3 * nf_, 0.0);
   bf_.assign(3 * nf_, 0.0);
   inv_mass_.resize(nf_);
-  bond_.assign(nf_, fiber::initial_bond_state(fm.material));
+  const fiber::BondState b0 = fiber::initial_bond_state(fm.material);
+  bond_fn_.assign(nf_, b0.fn);
+  bond_fs_.assign(3 * nf_, 0.0);
+  for (int d = 0; d < 3; ++d) std::fill_n(bond_fs_.begin() + d * nf_, nf_, b0.fs[d]);
+  bond_coh_.assign(nf_, b0.cohesion);
+  bond_pulled_.assign(nf_, b0.pulled_out);
   released_.assign(nf_, 0);
   for (std::size_t k = 0; k < nf_; ++k) inv_mass_[k] = 1.0 / fm.mass[k];
   rp_.resize(ns_);
@@ -78,15 +97,33 @@ void FiberCoupling::setup(const Model& m, double beta) {
     const std::int32_t q = slot[fm.elem[k]];
     el_items_[el_start_[q] + fill[q]++] = static_cast<std::int32_t>(k);
   }
-  item_of_.resize(nf_);
   item_w_.resize(4 * nf_);
-  item_f_.assign(3 * nf_, 0.0);
   for (std::size_t c = 0; c < nf_; ++c) {
     const std::int32_t k = el_items_[c];
-    item_of_[k] = static_cast<std::int32_t>(c);
     for (int i = 0; i < 4; ++i) item_w_[4 * c + i] = fm.w[4 * k + i];
   }
-
+  // The rods per node pair (fiber/coupling_block.hpp): the rest length of segment j at node j of
+  // its fibre (1 at the last node: no segment); E A_f and sigma_t A_f as rod_params has them.
+  rod_rest_.assign(nf_, 1.0);
+  for (std::size_t s = 0; s < ns_; ++s) rod_rest_[fm.seg_nodes[2 * s]] = fm.seg_length[s];
+  {
+    const double af = M_PI * fm.diameter * fm.diameter / 4.0;  // as rod_params
+    rod_ea_ = fm.material.E * af;
+    rod_break_ = fm.material.tensile_strength * af;
+  }
+  for (std::size_t s = 0; s < ns_; ++s)  // the kernel's E A_f / l is rod_params' stiffness
+    require(rp_[s].stiffness == rod_ea_ / fm.seg_length[s] && rp_[s].breaking_force == rod_break_,
+            "fibre coupling: rod constants of segment " + std::to_string(s) + " differ from rod_params");
+  // Blocks of whole fibres, a whole number of vectors of nodes; node_pos_[p]: the place in its
+  // fibre of a block's node p.
+  block_fibres_ = std::max(8, (kBlockNodes / npf_) & ~7);
+  const std::size_t bn = static_cast<std::size_t>(block_fibres_) * npf_;
+  node_pos_.resize(bn);
+  for (std::size_t p = 0; p < bn; ++p) node_pos_[p] = static_cast<std::int64_t>(p % npf_);
+  scratch_stride_ = 11 * bn + 8;
+  scratch_flags_stride_ = 3 * bn + 8;
+  scratch_.clear();
+  scratch_flags_.clear();
   // Stable step (Gershgorin on M^-1 K of the fibre springs and rods, block-row norms).
   std::vector<double> krod(nf_, 0.0);
   for (std::size_t s = 0; s < ns_; ++s) {
@@ -137,117 +174,223 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
   const std::int32_t* elem = fm_->elem.data();
   const double* area = fm_->area.data();
   const fiber::FiberMaterial& mat = fm_->material;
+  const fiber::BondBlockConsts bc{mat.bond_stiffness, mat.lateral_stiffness, mat.bond_friction, dt, bd};
+  const fiber::RodBlockConsts rc{rod_ea_, rod_break_, dt, bd};
+  const std::size_t nthr = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
+  if (scratch_.size() < nthr * scratch_stride_) {  // once per thread count, not per step
+    scratch_.assign(nthr * scratch_stride_, 0.0);
+    scratch_flags_.assign(nthr * scratch_flags_stride_, 0);
+  }
+  const std::size_t nf = nf_;
   double work = 0;
-#pragma omp parallel for schedule(static) reduction(+ : work)
-  for (std::int64_t fi = 0; fi < nfib; ++fi) {
-    const std::size_t k0 = static_cast<std::size_t>(fi) * npf;
-    // Insertion springs S_n, S_s of each node against its element (Eq. 23-27).
-    for (int j = 0; j < npf; ++j) {
-      const std::size_t k = k0 + j;
-      const std::int32_t e = elem[k];
-      if (released_[k] || (alive && !alive[e])) {
-        // Released (erosion of the insertion element): no insertion springs from now on.
-        if (!released_[k]) {
-          released_[k] = 1;
-          bond_[k].fn = 0.0;
-          bond_[k].fs[0] = bond_[k].fs[1] = bond_[k].fs[2] = 0.0;
-          bond_[k].cohesion = 0.0;
-        }
-        double* fi = &item_f_[3 * static_cast<std::size_t>(item_of_[k])];
-        for (int d = 0; d < 3; ++d) bf_[3 * k + d] = ff_[3 * k + d] = fi[d] = 0.0;
-        continue;
-      }
-      const double* ve = v + 12 * static_cast<std::size_t>(e);  // element e owns nodes 4e..4e+3
-      // sum_i w_i du_i (Eq. 23), interpolated from the velocities (linear: the same as from v dt).
-      const double* vi[4] = {ve, ve + 3, ve + 6, ve + 9};
-      double due[3];
-      fiber::interpolate_increment(&wt[4 * k], vi, due);
-      for (int d = 0; d < 3; ++d) due[d] *= dt;
-      const double duf[3] = {v_[3 * k] * dt, v_[3 * k + 1] * dt, v_[3 * k + 2] * dt};
-      const double* s6 = sig + 6 * static_cast<std::size_t>(e);
-      const double sigma_m = (s6[0] + s6[1] + s6[2]) / 3.0;
-      const fiber::BondParams bp = fiber::bond_params(mat, area[k]);  // K_n, K_s = k A_bar (Eq. 26)
-      double F[3];
-      fiber::bond_update(bond_[k], bp, &axis[3 * k], duf, due, sigma_m, F);
-      const double dd[3] = {duf[0] - due[0], duf[1] - due[1], duf[2] - due[2]};
-      if (bd > 0) {
-        const double* p = &axis[3 * k];
-        const double ddn = p[0] * dd[0] + p[1] * dd[1] + p[2] * dd[2];
-        const double kn = bond_[k].pulled_out ? 0.0 : bp.kn, ks = bp.ks;
-        for (int d = 0; d < 3; ++d) F[d] -= bd * (kn * ddn * p[d] + ks * (dd[d] - ddn * p[d]));
-      }
-      double* fi = &item_f_[3 * static_cast<std::size_t>(item_of_[k])];
-      for (int d = 0; d < 3; ++d) {
-        bf_[3 * k + d] = F[d];
-        ff_[3 * k + d] = F[d];
-        fi[d] = F[d];
-      }
-      work -= F[0] * dd[0] + F[1] * dd[1] + F[2] * dd[2];
+#pragma omp parallel reduction(+ : work)
+  {
+    // This thread's fibres as schedule(static) deals them (cnt = nfib / nt each, one more for
+    // the first nfib % nt threads): the same fibres, so the same partial work sums, in the same
+    // order (fibre by fibre: its bonds, then its rods), as the one-loop form.
+    const std::int64_t nt = omp_get_num_threads(), t = omp_get_thread_num();
+    std::int64_t cnt = nfib / nt, extra = nfib % nt;
+    if (t < extra) {
+      ++cnt;
+      extra = 0;
     }
-    // Rods between consecutive nodes, from the current positions; breakage in tension.
-    for (int j = 0; j < nseg; ++j) {
-      const std::size_t s = static_cast<std::size_t>(fi) * nseg + j;
-      const std::size_t a = k0 + j, b = a + 1;
-      const double xa[3] = {x0[3 * a] + u_[3 * a], x0[3 * a + 1] + u_[3 * a + 1], x0[3 * a + 2] + u_[3 * a + 2]};
-      const double xb[3] = {x0[3 * b] + u_[3 * b], x0[3 * b + 1] + u_[3 * b + 1], x0[3 * b + 2] + u_[3 * b + 2]};
-      double fa[3];
-      seg_n_[s] = fiber::rod_force(xa, xb, rp_[s], seg_broken_[s], fa);
-      const double rel[3] = {(v_[3 * a] - v_[3 * b]) * dt, (v_[3 * a + 1] - v_[3 * b + 1]) * dt,
-                             (v_[3 * a + 2] - v_[3 * b + 2]) * dt};  // du_a - du_b
-      if (bd > 0 && !seg_broken_[s]) {
-        const double d[3] = {xb[0] - xa[0], xb[1] - xa[1], xb[2] - xa[2]};
-        const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-        if (len > 0) {
-          // Extension rate along the rod resisted by beta E A / l; a is pulled towards b.
-          const double c = -bd * rp_[s].stiffness * (rel[0] * d[0] + rel[1] * d[1] + rel[2] * d[2]) / (len * len);
-          for (int q = 0; q < 3; ++q) fa[q] += c * d[q];
+    const std::int64_t flo = cnt * t + extra, fhi = flo + cnt;
+    const std::size_t kend = static_cast<std::size_t>(fhi) * npf;
+    const std::size_t bn = static_cast<std::size_t>(block_fibres_) * npf;  // nodes per block
+    // Per block: bond work, due (3 planes of nk), sigma sum per node; per node pair: rod work,
+    // force on the first node (3 planes of np), axial force; flags.
+    double* wb = scratch_.data() + static_cast<std::size_t>(t) * scratch_stride_;
+    double* due = wb + bn;
+    double* sigsum = due + 3 * bn;
+    double* wr = sigsum + bn;
+    double* fa = wr + bn;
+    double* segn = fa + 3 * bn;
+    std::int64_t* skip = scratch_flags_.data() + static_cast<std::size_t>(t) * scratch_flags_stride_;
+    std::int64_t* pulled = skip + bn;
+    std::int64_t* broken = pulled + bn;
+    for (std::int64_t fb = flo; fb < fhi; fb += block_fibres_) {
+      const std::int64_t fe = std::min<std::int64_t>(fhi, fb + block_fibres_);
+      const std::size_t k0 = static_cast<std::size_t>(fb) * npf, s0 = static_cast<std::size_t>(fb) * nseg;
+      const int nk = static_cast<int>((fe - fb) * npf), np = nk - 1;
+      // Gather what each node needs of its insertion element e (a random access; element e owns
+      // the block nodes 4e .. 4e + 3): its increment at the node, sum_i w_i v_i dt (Eq. 23,
+      // interpolate_increment times dt), and sig_xx + sig_yy + sig_zz (sigma_m, Eq. 25); the
+      // element data of a node kPrefetch ahead on its way into the cache. A node released by the
+      // erosion of its element is skipped by the kernel (the scalar way below).
+      const std::size_t kn0 = k0 + bn;  // the next block's first node
+      for (int p = 0; p < nk; ++p) {
+        const std::size_t k = k0 + p;
+        if ((p & 7) == 0 && kn0 + p + 8 <= kend) {
+          // The next block's share of the fibre arrays into L2, 8 nodes at a time (the kernels
+          // run through each array in bursts, too fast for the hardware's stream prefetch).
+          const std::size_t kq = kn0 + p;
+          for (int l = 0; l < 3; ++l) {
+            __builtin_prefetch(&x0[3 * kq + 8 * l], 0, 2);
+            __builtin_prefetch(&u_[3 * kq + 8 * l], 0, 2);
+            __builtin_prefetch(&v_[3 * kq + 8 * l], 0, 2);
+            __builtin_prefetch(&axis[3 * kq + 8 * l], 0, 2);
+            __builtin_prefetch(&ff_[3 * kq + 8 * l], 1, 2);
+          }
+          for (int l = 0; l < 4; ++l) __builtin_prefetch(&wt[4 * kq + 8 * l], 0, 2);
+          for (int l = 0; l < 3; ++l) __builtin_prefetch(&bf_[3 * kq + 8 * l], 1, 2);
+          __builtin_prefetch(&area[kq], 0, 2);
+          __builtin_prefetch(&bond_fn_[kq], 1, 2);
+          for (int d = 0; d < 3; ++d) __builtin_prefetch(&bond_fs_[d * nf + kq], 1, 2);
+          __builtin_prefetch(&bond_coh_[kq], 1, 2);
+          __builtin_prefetch(&rod_rest_[kq], 0, 2);
+          __builtin_prefetch(&elem[kq], 0, 2);
+          if ((p & 63) == 0) {
+            __builtin_prefetch(&released_[kq], 0, 2);
+            __builtin_prefetch(&bond_pulled_[kq], 1, 2);
+            __builtin_prefetch(&seg_broken_[kq / npf * nseg], 1, 2);
+          }
+          const std::size_t sq = kq / npf * nseg;
+          __builtin_prefetch(&seg_n_[sq], 1, 2);
+        }
+        if (k + kPrefetch < kend) {
+          const std::size_t en = static_cast<std::size_t>(elem[k + kPrefetch]);
+          __builtin_prefetch(v + 12 * en);
+          __builtin_prefetch(v + 12 * en + 11);
+          __builtin_prefetch(sig + 6 * en);
+          __builtin_prefetch(sig + 6 * en + 2);
+        }
+        const std::size_t e = static_cast<std::size_t>(elem[k]);
+        skip[p] = released_[k] | static_cast<std::uint8_t>(alive && !alive[e]);
+        pulled[p] = bond_pulled_[k];
+        const double* ve = v + 12 * e;
+        const double w0 = wt[4 * k], w1 = wt[4 * k + 1], w2 = wt[4 * k + 2], w3 = wt[4 * k + 3];
+        for (int d = 0; d < 3; ++d)
+          due[p + d * nk] = (w0 * ve[d] + w1 * ve[3 + d] + w2 * ve[6 + d] + w3 * ve[9 + d]) * dt;
+        const double* s6 = sig + 6 * e;
+        sigsum[p] = s6[0] + s6[1] + s6[2];
+      }
+      // Node pair (j, j + 1) of a fibre is its segment j; the pair (last node, next fibre's first)
+      // is none: broken, so that it is computed harmlessly, and ignored.
+      for (std::int64_t fl = 0; fl < fe - fb; ++fl) {
+        for (int j = 0; j < nseg; ++j) broken[fl * npf + j] = seg_broken_[s0 + fl * nseg + j];
+        broken[fl * npf + nseg] = 1;
+      }
+      // Insertion springs S_n, S_s of each node against its element (Eq. 23-27), then the rods
+      // between consecutive nodes from the current positions (breakage in tension).
+      const fiber::BondArrays bs{bond_fn_.data() + k0,
+                                 {bond_fs_.data() + k0, bond_fs_.data() + nf + k0, bond_fs_.data() + 2 * nf + k0},
+                                 bond_coh_.data() + k0};
+      fiber::bonds_block(nk, due, sigsum, v_.data() + 3 * k0, axis + 3 * k0, area + k0, skip, pulled, bc, bs,
+                         bf_.data() + 3 * k0, wb);
+      fiber::rods_block(np, x0 + 3 * k0, u_.data() + 3 * k0, v_.data() + 3 * k0, rod_rest_.data() + k0, rc,
+                        broken, segn, fa, wr);
+      // The nodes' total forces; then per fibre, in the order of the scalar loop, the work
+      // (bonds, then rods), and the scalar rest: releases, the flags, the segments' forces.
+      fiber::node_forces_block(nk, node_pos_.data(), nseg, bf_.data() + 3 * k0, fa, np, ff_.data() + 3 * k0);
+      for (std::int64_t fl = 0; fl < fe - fb; ++fl) {
+        const std::size_t p0 = static_cast<std::size_t>(fl) * npf;
+        for (int j = 0; j < npf; ++j) {
+          const std::size_t p = p0 + j, k = k0 + p;
+          bond_pulled_[k] = static_cast<std::uint8_t>(pulled[p]);
+          if (!skip[p]) {
+            work -= wb[p];
+          } else if (!released_[k]) {
+            // Released: no insertion springs from now on (the kernel gave it no force).
+            released_[k] = 1;
+            bond_fn_[k] = 0.0;
+            for (int d = 0; d < 3; ++d) bond_fs_[d * nf + k] = 0.0;
+            bond_coh_[k] = 0.0;
+          }
+        }
+        for (int j = 0; j < nseg; ++j) {
+          const std::size_t q = p0 + j, s = s0 + static_cast<std::size_t>(fl) * nseg + j;
+          seg_broken_[s] = static_cast<std::uint8_t>(broken[q]);
+          seg_n_[s] = segn[q];
+          work -= wr[q];
         }
       }
-      for (int q = 0; q < 3; ++q) {
-        ff_[3 * a + q] += fa[q];
-        ff_[3 * b + q] -= fa[q];
-      }
-      work -= fa[0] * rel[0] + fa[1] * rel[1] + fa[2] * rel[2];
     }
   }
-  // Reactions -w_i F on the insertion elements' nodes, gathered per element (deterministic).
+  // Reactions -w_i F on the insertion elements' nodes, gathered per element in its items' order
+  // (deterministic; no two threads write one block node). The items' forces are a random access
+  // into bf_: asked for kPrefetch items ahead.
   const std::int64_t nel = static_cast<std::int64_t>(el_.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t q = 0; q < nel; ++q) {
-    double acc[12] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
-    for (std::int32_t c = el_start_[q]; c < el_start_[q + 1]; ++c) {
-      const double* F = &item_f_[3 * static_cast<std::size_t>(c)];
-      const double* wc = &item_w_[4 * static_cast<std::size_t>(c)];
-      for (int i = 0; i < 4; ++i) {
-        const double wi = wc[i];
-        for (int d = 0; d < 3; ++d) acc[3 * i + d] += wi * F[d];
+    // acc[d][h]: component d of the reaction on the element's nodes 2h, 2h + 1: 12 sums in the
+    // items' order, two lanes each (each lane does the scalar operations).
+    v2d acc[3][2] = {};
+    for (std::size_t c = el_start_[q]; c < static_cast<std::size_t>(el_start_[q + 1]); ++c) {
+      if (c + kPrefetch < nf) {
+        const double* Fn = &bf_[3 * static_cast<std::size_t>(el_items_[c + kPrefetch])];
+        __builtin_prefetch(Fn);
+        __builtin_prefetch(Fn + 2);
+      }
+      const double* F = &bf_[3 * static_cast<std::size_t>(el_items_[c])];
+      v2d w01, w23;
+      std::memcpy(&w01, &item_w_[4 * c], sizeof w01);
+      std::memcpy(&w23, &item_w_[4 * c + 2], sizeof w23);
+      for (int d = 0; d < 3; ++d) {
+        const v2d Fd = {F[d], F[d]};
+        acc[d][0] += w01 * Fd;
+        acc[d][1] += w23 * Fd;
       }
     }
     double* fe = f + 12 * static_cast<std::size_t>(el_[q]);
-    for (int r = 0; r < 12; ++r) fe[r] -= acc[r];
+    for (int i = 0; i < 4; ++i)
+      for (int d = 0; d < 3; ++d) fe[3 * i + d] -= acc[d][i / 2][i % 2];
   }
   return work;
 }
 
 void FiberCoupling::integrate(double dt) {
   const std::int64_t nf = static_cast<std::int64_t>(nf_);
-  const bool any_driven = !driven_.empty();
-  std::int64_t bad = -1;
-#pragma omp parallel for schedule(static) reduction(max : bad)
-  for (std::int64_t k = 0; k < nf; ++k) {
-    const double im = inv_mass_[k];
-    const bool drv = any_driven && driven_[k];
-    for (int d = 0; d < 3; ++d) {
-      double vi = drv ? drive_v_[3 * k + d] : v_[3 * k + d] + ff_[3 * k + d] * im * dt;
-      v_[3 * k + d] = vi;
-      u_[3 * k + d] += vi * dt;
+  double* uu = u_.data();
+  double* vv = v_.data();
+  const double* ff = ff_.data();
+  const double* im = inv_mass_.data();
+  std::int64_t nbad = 0;
+  if (driven_.empty()) {
+    // The usual case, straight-line (vectorised): v += f / m dt, u += v dt (Eq. 17-19).
+#pragma omp parallel for schedule(static) reduction(+ : nbad)
+    for (std::int64_t k = 0; k < nf; ++k) {
+      const double mk = im[k];
+      const double v0 = vv[3 * k] + ff[3 * k] * mk * dt, v1 = vv[3 * k + 1] + ff[3 * k + 1] * mk * dt,
+                   v2 = vv[3 * k + 2] + ff[3 * k + 2] * mk * dt;
+      const double u0 = uu[3 * k] + v0 * dt, u1 = uu[3 * k + 1] + v1 * dt, u2 = uu[3 * k + 2] + v2 * dt;
+      vv[3 * k] = v0;
+      vv[3 * k + 1] = v1;
+      vv[3 * k + 2] = v2;
+      uu[3 * k] = u0;
+      uu[3 * k + 1] = u1;
+      uu[3 * k + 2] = u2;
+      // |u| <= DBL_MAX: finite (false for inf and NaN).
+      nbad += !((std::fabs(u0) <= DBL_MAX) & (std::fabs(u1) <= DBL_MAX) & (std::fabs(u2) <= DBL_MAX));
     }
-    if (!std::isfinite(u_[3 * k]) || !std::isfinite(u_[3 * k + 1]) || !std::isfinite(u_[3 * k + 2]))
-      bad = std::max(bad, k);
+  } else {
+#pragma omp parallel for schedule(static) reduction(+ : nbad)
+    for (std::int64_t k = 0; k < nf; ++k) {
+      const double mk = im[k];
+      const bool drv = driven_[k] != 0;
+      for (int d = 0; d < 3; ++d) {
+        const double vi = drv ? drive_v_[3 * k + d] : vv[3 * k + d] + ff[3 * k + d] * mk * dt;
+        vv[3 * k + d] = vi;
+        uu[3 * k + d] += vi * dt;
+      }
+      nbad += !(std::isfinite(uu[3 * k]) && std::isfinite(uu[3 * k + 1]) && std::isfinite(uu[3 * k + 2]));
+    }
   }
-  if (bad >= 0)
+  if (nbad > 0) {
+    std::int64_t bad = nf - 1;
+    while (bad > 0 && std::isfinite(uu[3 * bad]) && std::isfinite(uu[3 * bad + 1]) && std::isfinite(uu[3 * bad + 2]))
+      --bad;
     throw UnstableError("fibre node " + std::to_string(bad) + " (fibre " + std::to_string(bad / npf_) +
                         ") has a non-finite displacement (the step is too large for the fibres)");
+  }
+}
+
+fiber::BondState FiberCoupling::bond(std::size_t k) const {
+  fiber::BondState s;
+  s.fn = bond_fn_[k];
+  for (int d = 0; d < 3; ++d) s.fs[d] = bond_fs_[d * nf_ + k];
+  s.cohesion = bond_coh_[k];
+  s.pulled_out = bond_pulled_[k];
+  return s;
 }
 
 double FiberCoupling::kinetic_energy() const {
@@ -262,7 +405,7 @@ double FiberCoupling::kinetic_energy() const {
 double FiberCoupling::stored_energy() const {
   double e = 0;
   for (std::size_t k = 0; k < nf_; ++k) {
-    const fiber::BondState& s = bond_[k];
+    const fiber::BondState s = bond(k);
     const fiber::BondParams b = bond_params(k);
     e += 0.5 * (s.fn * s.fn / b.kn + (s.fs[0] * s.fs[0] + s.fs[1] * s.fs[1] + s.fs[2] * s.fs[2]) / b.ks);
   }
@@ -273,7 +416,7 @@ double FiberCoupling::stored_energy() const {
 
 std::int64_t FiberCoupling::pulled_out() const {
   std::int64_t n = 0;
-  for (const auto& s : bond_) n += s.pulled_out != 0;
+  for (auto p : bond_pulled_) n += p != 0;
   return n;
 }
 
@@ -291,21 +434,19 @@ std::int64_t FiberCoupling::broken_segments() const {
 
 void FiberCoupling::write_state(h5::File& f, const std::string& g) const {
   if (!active_) return;
-  std::vector<double> fn(nf_), fsv(3 * nf_), coh(nf_);
-  std::vector<std::uint8_t> pulled(nf_);
-  for (std::size_t k = 0; k < nf_; ++k) {
-    fn[k] = bond_[k].fn;
-    for (int d = 0; d < 3; ++d) fsv[3 * k + d] = bond_[k].fs[d];
-    coh[k] = bond_[k].cohesion;
-    pulled[k] = bond_[k].pulled_out;
-  }
+  std::vector<double> fsv(3 * nf_);
+  for (std::size_t k = 0; k < nf_; ++k)
+    for (int d = 0; d < 3; ++d) fsv[3 * k + d] = bond_fs_[d * nf_ + k];
   f.write(g + "/u", u_, 3);
   f.write(g + "/v", v_, 3);
-  f.write(g + "/bond_fn", fn);
+  f.write(g + "/bond_fn", bond_fn_);
   f.write(g + "/bond_fs", fsv, 3);
-  f.write(g + "/bond_cohesion", coh);
-  f.write(g + "/pulled_out", pulled);
-  f.write(g + "/bond_force", bf_, 3);
+  f.write(g + "/bond_cohesion", bond_coh_);
+  f.write(g + "/pulled_out", bond_pulled_);
+  std::vector<double> bfv(3 * nf_);
+  for (std::size_t k = 0; k < nf_; ++k)
+    for (int d = 0; d < 3; ++d) bfv[3 * k + d] = bf_[3 * k + d];
+  f.write(g + "/bond_force", bfv, 3);
   f.write(g + "/segment_broken", seg_broken_);
   f.write(g + "/segment_force", seg_n_);
   f.write(g + "/released", released_);
@@ -331,33 +472,31 @@ void FiberCoupling::read_state(const h5::File& f, const std::string& g) {
   read("bond_fs", fsv, 3 * nf_);
   read("bond_cohesion", coh, nf_);
   read("pulled_out", pulled, nf_);
-  read("bond_force", bf_, 3 * nf_);
+  std::vector<double> bfv;
+  read("bond_force", bfv, 3 * nf_);
+  for (std::size_t k = 0; k < nf_; ++k)
+    for (int d = 0; d < 3; ++d) bf_[3 * k + d] = bfv[3 * k + d];
   read("segment_broken", seg_broken_, ns_);
   read("segment_force", seg_n_, ns_);
   // Checkpoints written before the release on erosion have no such column: none released.
   if (f.has(g + "/released")) read("released", released_, nf_);
   else released_.assign(nf_, 0);
-  for (std::size_t k = 0; k < nf_; ++k) {
-    bond_[k].fn = fn[k];
-    for (int d = 0; d < 3; ++d) bond_[k].fs[d] = fsv[3 * k + d];
-    bond_[k].cohesion = coh[k];
-    bond_[k].pulled_out = pulled[k];
-  }
+  bond_fn_.swap(fn);
+  for (std::size_t k = 0; k < nf_; ++k)
+    for (int d = 0; d < 3; ++d) bond_fs_[d * nf_ + k] = fsv[3 * k + d];
+  bond_coh_.swap(coh);
+  bond_pulled_.swap(pulled);
 }
 
 void FiberCoupling::write_final(h5::File& f) const {
   if (!active_) return;
-  std::vector<double> fn(nf_), fsv(3 * nf_);
-  std::vector<std::uint8_t> pulled(nf_);
-  for (std::size_t k = 0; k < nf_; ++k) {
-    fn[k] = bond_[k].fn;
-    for (int d = 0; d < 3; ++d) fsv[3 * k + d] = bond_[k].fs[d];
-    pulled[k] = bond_[k].pulled_out;
-  }
+  std::vector<double> fsv(3 * nf_);
+  for (std::size_t k = 0; k < nf_; ++k)
+    for (int d = 0; d < 3; ++d) fsv[3 * k + d] = bond_fs_[d * nf_ + k];
   f.write(fs::kFinalU, u_, 3);
   f.write(fs::kFinalV, v_, 3);
-  f.write(fs::kFinalPulled, pulled);
-  f.write(fs::kFinalFn, fn);
+  f.write(fs::kFinalPulled, bond_pulled_);
+  f.write(fs::kFinalFn, bond_fn_);
   f.write(fs::kFinalFs, fsv, 3);
   f.write(fs::kFinalBroken, seg_broken_);
   f.write(fs::kFinalSegN, seg_n_);

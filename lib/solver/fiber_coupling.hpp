@@ -67,7 +67,7 @@ class FiberCoupling {
   std::size_t num_segments() const { return ns_; }
   const std::vector<double>& displacement() const { return u_; }  ///< 3 per fibre node, at t
   const std::vector<double>& velocity() const { return v_; }      ///< 3 per fibre node, at t - dt/2
-  const fiber::BondState& bond(std::size_t k) const { return bond_[k]; }
+  fiber::BondState bond(std::size_t k) const;  ///< a copy (the state is kept per component)
   /// K_n, K_s, A_bar, mu of fibre node k (from the material and A_bar: not stored per node).
   fiber::BondParams bond_params(std::size_t k) const { return fiber::bond_params(fm_->material, fm_->area[k]); }
   /// Total spring force on fibre node k this step (its element's node i got -w_i times it), N.
@@ -88,7 +88,10 @@ class FiberCoupling {
   std::vector<double> ff_;            // 3 per fibre node: force of this step
   std::vector<double> bf_;            // 3 per fibre node: spring force on the node this step
   std::vector<double> inv_mass_;
-  std::vector<fiber::BondState> bond_;
+  // Bond state (fiber::BondState) as structure of arrays for the block kernel: F_n, F_s (3 planes
+  // of nf: component d of node k at d nf + k), C_bar, pulled out.
+  std::vector<double> bond_fn_, bond_fs_, bond_coh_;
+  std::vector<std::uint8_t> bond_pulled_;
   std::vector<std::uint8_t> released_;  // per fibre node: 1 once its insertion element is eroded
   std::vector<fiber::RodParams> rp_;  // per segment
   std::vector<std::uint8_t> seg_broken_;
@@ -96,11 +99,21 @@ class FiberCoupling {
   // Elements holding fibre nodes and, per element, its fibre nodes (CSR): the reactions are
   // gathered per element, so no two threads add to one block node.
   std::vector<std::int32_t> el_, el_start_, el_items_;
-  // The gather's inputs in its own (element) order, so that it reads them in sequence: per
-  // item c of el_items_, the weights of its fibre node (4) and its spring force this step (3),
-  // which forces() scatters there; item_of_[k]: the item of fibre node k.
-  std::vector<std::int32_t> item_of_;
-  std::vector<double> item_w_, item_f_;
+  // The gather's weights in its own (element) order: per item c of el_items_, the 4 weights of
+  // its fibre node (the forces it reads from bf_).
+  std::vector<double> item_w_;
+  // forces() works through blocks of block_fibres_ whole fibres (fiber/coupling_block.hpp): the
+  // rods per node pair, rod_rest_ (per node: the rest length of the segment to the next node),
+  // rod_ea_ = E A_f, rod_break_ = sigma_t A_f; per thread a scratch of scratch_stride_ doubles
+  // and scratch_flags_stride_ int64 (flags: released, pulled out, broken; the kernels take no
+  // bytes).
+  int block_fibres_ = 0;
+  std::vector<std::int64_t> node_pos_;
+  std::vector<double> rod_rest_;
+  double rod_ea_ = 0, rod_break_ = 0;
+  std::size_t scratch_stride_ = 0, scratch_flags_stride_ = 0;
+  std::vector<double> scratch_;
+  std::vector<std::int64_t> scratch_flags_;
   std::vector<std::uint8_t> driven_;  // empty unless drive() was called
   std::vector<double> drive_v_;
 };

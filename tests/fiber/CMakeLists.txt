@@ -3,3 +3,8 @@ cdem_test(test_fiber_insertion test_insertion.cpp)
 cdem_test(test_fiber_coupling test_coupling.cpp)
 cdem_test(test_fiber_tool test_tool.cpp)
 add_dependencies(test_fiber_tool cdem-fibers)
+cdem_test(test_fiber_coupling_block test_coupling_block.cpp)
+# The per-level copies exist where lib/fiber/CMakeLists.txt builds them.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CDEM_HAVE_MARCH_X86_64_V4)
+  target_compile_definitions(test_fiber_coupling_block PRIVATE CDEM_FIBER_BLOCK_X86=1)
+endif()
