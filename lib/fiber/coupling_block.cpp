@@ -6,22 +6,8 @@
 namespace cdem::fiber {
 
 #if CDEM_FIBER_BLOCK_X86
-namespace v3 {
-void bonds_block(int, const double*, const double*, const double*, const double*, const double*,
-                 const std::int64_t*, std::int64_t*, const BondBlockConsts&, const BondArrays&, double*,
-                 double*);
-void rods_block(int, const double*, const double*, const double*, const double*, const RodBlockConsts&,
-                std::int64_t*, double*, double*, double*);
-void node_forces_block(int, const std::int64_t*, std::int64_t, const double*, const double*, int, double*);
-}  // namespace v3
-namespace v4 {
-void bonds_block(int, const double*, const double*, const double*, const double*, const double*,
-                 const std::int64_t*, std::int64_t*, const BondBlockConsts&, const BondArrays&, double*,
-                 double*);
-void rods_block(int, const double*, const double*, const double*, const double*, const RodBlockConsts&,
-                std::int64_t*, double*, double*, double*);
-void node_forces_block(int, const std::int64_t*, std::int64_t, const double*, const double*, int, double*);
-}  // namespace v4
+CDEM_FIBER_DECLARE_BLOCK_COPY(v3)
+CDEM_FIBER_DECLARE_BLOCK_COPY(v4)
 #endif
 
 namespace {

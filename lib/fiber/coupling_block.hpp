@@ -72,4 +72,17 @@ void rods_block(int np, const double* x0, const double* u, const double* vf, con
 void node_forces_block(int n, const std::int64_t* pos, std::int64_t last, const double* force,
                        const double* fa, int np, double* ff);
 
+/// Declares the three kernels of one instruction-set copy, namespace ns (v1 baseline, v3 AVX2, v4
+/// AVX-512: coupling_block*.cpp define them), for the dispatch and for the tests of each copy.
+#define CDEM_FIBER_DECLARE_BLOCK_COPY(ns)                                                            \
+  namespace ns {                                                                                    \
+  void bonds_block(int, const double*, const double*, const double*, const double*, const double*, \
+                   const std::int64_t*, std::int64_t*, const BondBlockConsts&, const BondArrays&,   \
+                   double*, double*);                                                               \
+  void rods_block(int, const double*, const double*, const double*, const double*,                 \
+                  const RodBlockConsts&, std::int64_t*, double*, double*, double*);                 \
+  void node_forces_block(int, const std::int64_t*, std::int64_t, const double*, const double*, int, \
+                         double*);                                                                  \
+  }
+
 }  // namespace cdem::fiber

@@ -16,18 +16,10 @@
 #include "fiber/rod.hpp"
 
 namespace cdem::fiber {
-#define CDEM_DECLARE_BLOCK_COPY(ns)                                                                    \
-  namespace ns {                                                                                      \
-  void bonds_block(int, const double*, const double*, const double*, const double*, const double*,   \
-                   const std::int64_t*, std::int64_t*, const BondBlockConsts&, const BondArrays&,     \
-                   double*, double*);                                                                 \
-  void rods_block(int, const double*, const double*, const double*, const double*,                   \
-                  const RodBlockConsts&, std::int64_t*, double*, double*, double*);                   \
-  }
-CDEM_DECLARE_BLOCK_COPY(v1)
+CDEM_FIBER_DECLARE_BLOCK_COPY(v1)
 #if CDEM_FIBER_BLOCK_X86
-CDEM_DECLARE_BLOCK_COPY(v3)
-CDEM_DECLARE_BLOCK_COPY(v4)
+CDEM_FIBER_DECLARE_BLOCK_COPY(v3)
+CDEM_FIBER_DECLARE_BLOCK_COPY(v4)
 #endif
 }  // namespace cdem::fiber
 
