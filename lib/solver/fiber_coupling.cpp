@@ -71,8 +71,6 @@ void FiberCoupling::setup(const Model& m, double beta) {
   bond_pulled_.assign(nf_, b0.pulled_out);
   released_.assign(nf_, 0);
   for (std::size_t k = 0; k < nf_; ++k) inv_mass_[k] = 1.0 / fm.mass[k];
-  rp_.resize(ns_);
-  for (std::size_t s = 0; s < ns_; ++s) rp_[s] = fiber::rod_params(fm.material, fm.diameter, fm.seg_length[s]);
   seg_broken_.assign(ns_, 0);
   seg_n_.assign(ns_, 0.0);
   driven_.clear();
@@ -111,9 +109,11 @@ void FiberCoupling::setup(const Model& m, double beta) {
     rod_ea_ = fm.material.E * af;
     rod_break_ = fm.material.tensile_strength * af;
   }
-  for (std::size_t s = 0; s < ns_; ++s)  // the kernel's E A_f / l is rod_params' stiffness
-    require(rp_[s].stiffness == rod_ea_ / fm.seg_length[s] && rp_[s].breaking_force == rod_break_,
+  for (std::size_t s = 0; s < ns_; ++s) {  // the kernel's E A_f / l is rod_params' stiffness
+    const fiber::RodParams r = fiber::rod_params(fm.material, fm.diameter, fm.seg_length[s]);
+    require(r.stiffness == rod_stiffness(s) && r.breaking_force == rod_break_,
             "fibre coupling: rod constants of segment " + std::to_string(s) + " differ from rod_params");
+  }
   // Blocks of whole fibres, a whole number of vectors of nodes; node_pos_[p]: the place in its
   // fibre of a block's node p.
   block_fibres_ = std::max(8, (kBlockNodes / npf_) & ~7);
@@ -127,8 +127,8 @@ void FiberCoupling::setup(const Model& m, double beta) {
   // Stable step (Gershgorin on M^-1 K of the fibre springs and rods, block-row norms).
   std::vector<double> krod(nf_, 0.0);
   for (std::size_t s = 0; s < ns_; ++s) {
-    krod[fm.seg_nodes[2 * s]] += rp_[s].stiffness;
-    krod[fm.seg_nodes[2 * s + 1]] += rp_[s].stiffness;
+    krod[fm.seg_nodes[2 * s]] += rod_stiffness(s);
+    krod[fm.seg_nodes[2 * s + 1]] += rod_stiffness(s);
   }
   double w2 = 0;
   for (std::size_t k = 0; k < nf_; ++k) {
@@ -410,7 +410,7 @@ double FiberCoupling::stored_energy() const {
     e += 0.5 * (s.fn * s.fn / b.kn + (s.fs[0] * s.fs[0] + s.fs[1] * s.fs[1] + s.fs[2] * s.fs[2]) / b.ks);
   }
   for (std::size_t s = 0; s < ns_; ++s)
-    if (!seg_broken_[s]) e += 0.5 * seg_n_[s] * seg_n_[s] / rp_[s].stiffness;
+    if (!seg_broken_[s]) e += 0.5 * seg_n_[s] * seg_n_[s] / rod_stiffness(s);
   return e;
 }
 

@@ -93,7 +93,6 @@ class FiberCoupling {
   std::vector<double> bond_fn_, bond_fs_, bond_coh_;
   std::vector<std::uint8_t> bond_pulled_;
   std::vector<std::uint8_t> released_;  // per fibre node: 1 once its insertion element is eroded
-  std::vector<fiber::RodParams> rp_;  // per segment
   std::vector<std::uint8_t> seg_broken_;
   std::vector<double> seg_n_;         // per segment: axial force of this step
   // Elements holding fibre nodes and, per element, its fibre nodes (CSR): the reactions are
@@ -111,6 +110,8 @@ class FiberCoupling {
   std::vector<std::int64_t> node_pos_;
   std::vector<double> rod_rest_;
   double rod_ea_ = 0, rod_break_ = 0;
+  /// E A_f / l of segment s, as rod_params computes it (setup checks that it is the same).
+  double rod_stiffness(std::size_t s) const { return rod_ea_ / fm_->seg_length[s]; }
   std::size_t scratch_stride_ = 0, scratch_flags_stride_ = 0;
   std::vector<double> scratch_;
   std::vector<std::int64_t> scratch_flags_;
