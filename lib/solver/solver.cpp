@@ -32,12 +32,13 @@ constexpr int kB = 3 * kSpringBlock;  // node pairs per block: the stride of the
 /// that is broken, or that the checks of Eq. 16 cannot clear, is flagged in slow[] with its
 /// state left untouched, for semi_spring_step itself. nrm, du: 3 planes of kB (x, y, z of each
 /// pair); kc: 4 planes, kn, ks, T A, C A; fn, fs, dn, ds, br: the pairs' state (as SolverState); force: 3 per pair, out
-/// (3 planes; only for pairs not flagged); w: the spring and damping work of the pairs done here, added.
+/// (x, y, z of each pair; only for pairs not flagged); w: the spring and damping work of the pairs done here, added.
 __attribute__((target_clones("avx2", "default"))) void springs_intact(
     int np, const double* __restrict nrm, const double* __restrict du, const double* __restrict kc,
     double tan_phi, double a_damp, bool breakable, double* __restrict fn_, double* __restrict fs_,
     double* __restrict dn_, double* __restrict ds_, const std::uint8_t* __restrict br,
     std::uint8_t* __restrict slow, double* __restrict force, double* __restrict w) {
+  // force: the pairs' forces on side b, 3 per pair (Solver::sp_force_ from this block's first).
   double ws = 0, wd = 0;
 #pragma omp simd reduction(+ : ws, wd)
   for (int p = 0; p < np; ++p) {
@@ -73,9 +74,9 @@ __attribute__((target_clones("avx2", "default"))) void springs_intact(
     ds_[3 * p] = sl ? e0 : e0 + d0;
     ds_[3 * p + 1] = sl ? e1 : e1 + d1;
     ds_[3 * p + 2] = sl ? e2 : e2 + d2;
-    force[p] = fe0 + fd0;
-    force[p + kB] = fe1 + fd1;
-    force[p + 2 * kB] = fe2 + fd2;
+    force[3 * p] = fe0 + fd0;
+    force[3 * p + 1] = fe1 + fd1;
+    force[3 * p + 2] = fe2 + fd2;
     ws += sl ? 0.0 : -(fe0 * u0 + fe1 * u1 + fe2 * u2);
     wd += sl ? 0.0 : -(fd0 * u0 + fd1 * u1 + fd2 * u2);
   }
@@ -244,8 +245,8 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
   }
 
   // Orientation of each virtual surface's a-side face against its normal, the surfaces'
-  // spring constants, and each node pair's force slots in its two nodes (node i's slots in the
-  // order of its pairs' indices: the order of the gather, spring_forces).
+  // spring constants, and each node's pairs in the order of their indices (the order of the
+  // gather, spring_forces).
   vs_sign_.resize(nvs);
   vs_const_.resize(5 * nvs);
   for (std::size_t s = 0; s < nvs; ++s) {
@@ -265,8 +266,12 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
     c[4] = 0.2 * std::sqrt(m_.vs_area[s]);
   }
   {
+    // Node -> its node pairs, 2 p + side (side 1: b), in the order of the pairs' indices (the
+    // order of the gather, spring_forces); unused entries point at the zero row after the last
+    // pair, as side b (+0.0: a sum with it is the sum without it, bit for bit).
+    const std::int32_t none = static_cast<std::int32_t>(2 * 3 * nvs + 1);
+    node_pairs_.assign(3 * m_.num_concrete_nodes, none);
     std::vector<std::int32_t> fill(nn, 0);
-    pair_slot_.resize(6 * nvs);
     for (std::size_t s = 0; s < nvs; ++s)
       for (int k = 0; k < 3; ++k)
         for (int side = 0; side < 2; ++side) {
@@ -274,9 +279,9 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
           if (nd < 0 || static_cast<std::size_t>(nd) >= m_.num_concrete_nodes || fill[nd] >= 3)
             throw InputError("model: block node " + std::to_string(nd) +
                              " is not a concrete node on at most 3 virtual surfaces");
-          pair_slot_[2 * (3 * s + k) + side] = 3 * nd + fill[nd]++;
+          node_pairs_[3 * nd + fill[nd]++] = static_cast<std::int32_t>(2 * (3 * s + k) + side);
         }
-    sp_slot_.assign(9 * m_.num_concrete_nodes, 0.0);
+    sp_force_.assign(3 * (3 * nvs + 1), 0.0);
   }
   // Element -> its virtual surfaces (code s) and symmetry faces (code -1 - f), for erosion.
   {
@@ -599,8 +604,7 @@ void Solver::spring_forces() {
   const std::int32_t* vsn = m_.vs_nodes.data();
   const std::int8_t* sign = vs_sign_.data();
   const double* vc = vs_const_.data();
-  const std::int32_t* ps = pair_slot_.data();
-  double* slot = sp_slot_.data();
+  double* pf = sp_force_.data();
   double* sfn = s_.sp_fn.data();
   double* sfs = s_.sp_fs.data();
   double* sdn = s_.sp_dn.data();
@@ -612,7 +616,7 @@ void Solver::spring_forces() {
 #pragma omp parallel reduction(+ : w_spring, w_damp)
   {
     // Per-block buffers of the pairs' normals, relative increments, constants and forces.
-    double nrm[9 * kSpringBlock], dub[9 * kSpringBlock], kc[12 * kSpringBlock], force[9 * kSpringBlock];
+    double nrm[9 * kSpringBlock], dub[9 * kSpringBlock], kc[12 * kSpringBlock];
     std::uint8_t slow[3 * kSpringBlock];
     // Blocks dealt round-robin: the impact zone (yielding elements, broken pairs: the slow
     // path) is spread over the threads, deterministically for a given thread count.
@@ -645,54 +649,44 @@ void Solver::spring_forces() {
       const std::int64_t p0 = 3 * s0;
       double w[2] = {0, 0};
       springs_intact(np, nrm, dub, kc, tan_phi, a_damp, breakable, sfn + p0, sfs + 3 * p0, sdn + p0,
-                     sds + 3 * p0, sbr + p0, slow, force, w);
+                     sds + 3 * p0, sbr + p0, slow, pf + 3 * p0, w);
       w_spring += w[0];
       w_damp += w[1];
-      // The rest (broken, breaking or slipping pairs) through the full kernel, then the forces
-      // into the nodes' slots.
+      // The rest (broken, breaking or slipping pairs) through the full kernel.
       for (int q = 0; q < np; ++q) {
+        if (!slow[q]) continue;
         const std::int64_t p = p0 + q;
-        if (slow[q]) {
-          const double* c = vc + 5 * (p / 3);
-          SpringConsts sc{c[0], c[1], c[2], c[3], tan_phi, beta, breakable};
-          sc.lost = lost_close;
-          sc.lost_far = c[4];
-          const double nq[3] = {nrm[q], nrm[q + kB], nrm[q + 2 * kB]};
-          const double dq[3] = {dub[q], dub[q + kB], dub[q + 2 * kB]};
-          double fq[3];
-          const SpringWork sw = semi_spring_step(sc, nq, dq, dt, sfn[p], &sfs[3 * p], sdn[p], &sds[3 * p],
-                                                 sbr[p], fq);
-          for (int i = 0; i < 3; ++i) force[q + i * kB] = fq[i];
-          w_spring += sw.work;
-          w_damp += sw.damping_work;
-        }
-        double* fa = slot + 3 * ps[2 * p];
-        double* fb = slot + 3 * ps[2 * p + 1];
-        for (int i = 0; i < 3; ++i) {
-          fb[i] = force[q + i * kB];
-          fa[i] = -force[q + i * kB];
-        }
+        const double* c = vc + 5 * (p / 3);
+        SpringConsts sc{c[0], c[1], c[2], c[3], tan_phi, beta, breakable};
+        sc.lost = lost_close;
+        sc.lost_far = c[4];
+        const double nq[3] = {nrm[q], nrm[q + kB], nrm[q + 2 * kB]};
+        const double dq[3] = {dub[q], dub[q + kB], dub[q + 2 * kB]};
+        const SpringWork sw = semi_spring_step(sc, nq, dq, dt, sfn[p], &sfs[3 * p], sdn[p], &sds[3 * p],
+                                               sbr[p], pf + 3 * p);
+        w_spring += sw.work;
+        w_damp += sw.damping_work;
       }
     }
   }
   work_local_[kWorkSpring] += w_spring;
   work_local_[kWorkDamp] += w_damp;
-  // Gather per node: its (at most) 3 slots in its pairs' order; unused slots hold zeros.
+  // Gather per node: the forces of its (at most) 3 pairs in the pairs' order, +F on side b and
+  // -F on side a (negation is exact); an unused entry points at a row of zeros.
   const std::int64_t nn = static_cast<std::int64_t>(m_.num_concrete_nodes);
+  const std::int32_t* npr = node_pairs_.data();
   double* f = f_.data();
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < nn; ++i) {
-    const double* q = slot + 9 * i;
     double a0 = 0, a1 = 0, a2 = 0;
-    a0 += q[0];
-    a1 += q[1];
-    a2 += q[2];
-    a0 += q[3];
-    a1 += q[4];
-    a2 += q[5];
-    a0 += q[6];
-    a1 += q[7];
-    a2 += q[8];
+    for (int k = 0; k < 3; ++k) {
+      const std::int32_t c = npr[3 * i + k];
+      const double* q = pf + 3 * (c >> 1);
+      const bool b = c & 1;
+      a0 += b ? q[0] : -q[0];
+      a1 += b ? q[1] : -q[1];
+      a2 += b ? q[2] : -q[2];
+    }
     f[3 * i] += a0;
     f[3 * i + 1] += a1;
     f[3 * i + 2] += a2;

@@ -116,12 +116,13 @@ class Solver {
   /// Per-surface constants of the spring loop, 5 per surface: kn, ks, T A/3, C A/3 and the
   /// separation distance of a broken pair (SpringConsts).
   std::vector<double> vs_const_;
-  /// Spring forces of this step, 3 slots (x 3 components) per concrete node: each block node
-  /// lies on at most 3 faces of its block, so on at most 3 node pairs. A pair writes its force
-  /// into its two nodes' slots (b: +F, a: -F), no two pairs share a slot: no races, and the
-  /// gather is a dense sum per node in the pairs' order (deterministic for any thread count).
-  std::vector<double> sp_slot_;
-  std::vector<std::int32_t> pair_slot_;  ///< 2 per node pair: slot of a, slot of b (3 x node + q)
+  /// Spring forces of this step, 3 per node pair (the force on side b; a gets -F), and a row
+  /// of zeros after the last pair. Each pair writes only its own row: no races.
+  std::vector<double> sp_force_;
+  /// 3 per concrete node: its node pairs as 2 p + side (side 1: b), in the pairs' order; a block
+  /// node lies on at most 3 faces of its block, so on at most 3 pairs. Unused: the zero row.
+  /// The gather is a dense sum per node in the pairs' order (deterministic for any thread count).
+  std::vector<std::int32_t> node_pairs_;
   std::vector<std::int32_t> proj_nodes_;
   std::vector<std::int32_t> elem_vs_start_, elem_vs_;  ///< element -> virtual surfaces / symmetry faces
   std::vector<std::uint8_t> eroded_done_;
