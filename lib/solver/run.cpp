@@ -60,6 +60,24 @@ void record_frame(const Solver& s, Recorder& r) {
   r.frames.push_back(s.state().u);
 }
 
+// The solver keeps sp_fs and sp_ds as 3 planes (x of every pair, then y, z); files hold them as
+// the (pairs, 3) tables they have always been.
+std::vector<double> planes_to_rows(const std::vector<double>& a) {
+  const std::size_t n = a.size() / 3;
+  std::vector<double> r(a.size());
+  for (std::size_t p = 0; p < n; ++p)
+    for (int i = 0; i < 3; ++i) r[3 * p + i] = a[i * n + p];
+  return r;
+}
+
+std::vector<double> rows_to_planes(const std::vector<double>& r) {
+  const std::size_t n = r.size() / 3;
+  std::vector<double> a(r.size());
+  for (std::size_t p = 0; p < n; ++p)
+    for (int i = 0; i < 3; ++i) a[i * n + p] = r[3 * p + i];
+  return a;
+}
+
 void write_state(h5::File& f, const std::string& g, const SolverState& st) {
   f.write(g + "/u", st.u, 3);
   f.write(g + "/v", st.v, 3);
@@ -67,9 +85,9 @@ void write_state(h5::File& f, const std::string& g, const SolverState& st) {
   f.write(g + "/mc", st.mc, 4);
   f.write(g + "/alive", st.alive);
   f.write(g + "/sp_fn", st.sp_fn);
-  f.write(g + "/sp_fs", st.sp_fs, 3);
+  f.write(g + "/sp_fs", planes_to_rows(st.sp_fs), 3);
   f.write(g + "/sp_dn", st.sp_dn);
-  f.write(g + "/sp_ds", st.sp_ds, 3);
+  f.write(g + "/sp_ds", planes_to_rows(st.sp_ds), 3);
   f.write(g + "/sp_broken", st.sp_broken);
   f.write(g + "/sym_fn", st.sym_fn);
   f.write(g + "/sym_dn", st.sym_dn);
@@ -97,6 +115,8 @@ void read_state(const h5::File& f, const std::string& g, SolverState& st) {
   read_same(f, g + "/sp_fs", st.sp_fs);
   read_same(f, g + "/sp_dn", st.sp_dn);
   read_same(f, g + "/sp_ds", st.sp_ds);
+  st.sp_fs = rows_to_planes(st.sp_fs);
+  st.sp_ds = rows_to_planes(st.sp_ds);
   read_same(f, g + "/sp_broken", st.sp_broken);
   read_same(f, g + "/sym_fn", st.sym_fn);
   read_same(f, g + "/sym_dn", st.sym_dn);
@@ -161,7 +181,8 @@ void write_run(const std::string& path, const Model& model, const Solver& s, con
   // Final interface state for the crack analysis (Sec. 3.2, Eq. 21).
   std::vector<double> ds_mag(st.sp_dn.size());
   for (std::size_t p2 = 0; p2 < ds_mag.size(); ++p2) {
-    const double* d = &st.sp_ds[3 * p2];
+    const std::size_t n = ds_mag.size();
+    const double d[3] = {st.sp_ds[p2], st.sp_ds[n + p2], st.sp_ds[2 * n + p2]};
     ds_mag[p2] = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
   }
   f.write("/final/spring_dn", st.sp_dn.data(), model.num_vs(), 3);

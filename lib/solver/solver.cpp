@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "core/blend.hpp"
 #include "core/error.hpp"
 #include "solver/element_kernel.hpp"
 #include "interface/semi_spring.hpp"
@@ -29,25 +30,32 @@ constexpr int kB = 3 * kSpringBlock;  // node pairs per block: the stride of the
 /// intact pair that neither breaks nor slips this step, as straight-line code the compiler
 /// vectorises across pairs (an AVX2 clone where the CPU has it; no FMA, so every lane does the
 /// scalar kernel's operations in its order and the results are bit-identical to it). A pair
-/// that is broken, or that the checks of Eq. 16 cannot clear, is flagged in slow[] with its
-/// state left untouched, for semi_spring_step itself. nrm, du: 3 planes of kB (x, y, z of each
-/// pair); kc: 4 planes, kn, ks, T A, C A; fn, fs, dn, ds, br: the pairs' state (as SolverState); force: 3 per pair, out
-/// (x, y, z of each pair; only for pairs not flagged); w: the spring and damping work of the pairs done here, added.
+/// that is broken, or that the checks of Eq. 16 cannot clear, is flagged in slow[] (1.0) with
+/// its state left untouched, for semi_spring_step itself. nrm, du: 3 planes of kB (x, y, z of
+/// each pair); kc: 5 planes, kn, ks, T A, C A and broken (1.0 or 0.0); fn, fs (x, y, z planes),
+/// dn, ds (x, y, z): the pairs' state (SolverState); fo (x, y, z): the force on b, out (only
+/// for pairs not flagged); w: the spring and damping work of the pairs done here, added.
+/// Every array is doubles read with unit stride and every select is a blend (core/blend.hpp):
+/// the loop vectorises 4 wide with AVX2 (a byte array in it would make GCC take 32 pairs at
+/// once and spill).
 __attribute__((target_clones("avx2", "default"))) void springs_intact(
     int np, const double* __restrict nrm, const double* __restrict du, const double* __restrict kc,
-    double tan_phi, double a_damp, bool breakable, double* __restrict fn_, double* __restrict fs_,
-    double* __restrict dn_, double* __restrict ds_, const std::uint8_t* __restrict br,
-    std::uint8_t* __restrict slow, double* __restrict force, double* __restrict w) {
-  // force: the pairs' forces on side b, 3 per pair (Solver::sp_force_ from this block's first).
-  double ws = 0, wd = 0;
-#pragma omp simd reduction(+ : ws, wd)
+    double tan_phi, double a_damp, bool breakable, double* __restrict fn_, double* __restrict fsx,
+    double* __restrict fsy, double* __restrict fsz, double* __restrict dn_, double* __restrict dsx,
+    double* __restrict dsy, double* __restrict dsz, double* __restrict slow, double* __restrict fox, double* __restrict foy,
+    double* __restrict foz, double* __restrict w) {
+  // No `omp simd`: GCC sizes an omp simd loop for the translation unit's default ISA (2 doubles),
+  // not for the AVX2 clone. The work terms go into per-pair buffers and are summed afterwards in
+  // the pairs' order, as the scalar kernel would (a vector reduction would reorder the sum).
+  double wsb[kB], wdb[kB];
   for (int p = 0; p < np; ++p) {
     const double n0 = nrm[p], n1 = nrm[p + kB], n2 = nrm[p + 2 * kB];
     const double u0 = du[p], u1 = du[p + kB], u2 = du[p + 2 * kB];
     const double kn = kc[p], ks = kc[p + kB], TA = kc[p + 2 * kB], CA = kc[p + 3 * kB];
+    const bool broken = kc[p + 4 * kB] != 0.0;
     const double ddn = u0 * n0 + u1 * n1 + u2 * n2;
     const double d0 = u0 - ddn * n0, d1 = u1 - ddn * n1, d2 = u2 - ddn * n2;
-    const double fn0 = fn_[p], a0 = fs_[3 * p], a1 = fs_[3 * p + 1], a2 = fs_[3 * p + 2];
+    const double fn0 = fn_[p], a0 = fsx[p], a1 = fsy[p], a2 = fsz[p];
     const double fsn = a0 * n0 + a1 * n1 + a2 * n2;
     double f0 = a0 - fsn * n0, f1 = a1 - fsn * n1, f2 = a2 - fsn * n2;
     const double fn = fn0 - kn * ddn;
@@ -59,26 +67,31 @@ __attribute__((target_clones("avx2", "default"))) void springs_intact(
     // semi_spring_step's tests of Eq. 16, as masks (no branches: the loop vectorises).
     const bool tension = (-fn > 0) & (-fn >= TA);
     const bool inside = (cap > 0) & (mag2 < cap * cap * (1.0 - 1e-10));
-    const bool sl = (br[p] != 0) | (breakable & (tension | !inside));
+    const bool sl = broken | (breakable & (tension | !inside));
     const double kd = kn * ddn;
     const double fd0 = -a_damp * (kd * n0 + ks * d0), fd1 = -a_damp * (kd * n1 + ks * d1),
                  fd2 = -a_damp * (kd * n2 + ks * d2);
     const double fe0 = fn * n0 + f0, fe1 = fn * n1 + f1, fe2 = fn * n2 + f2;
-    slow[p] = sl;
-    fn_[p] = sl ? fn0 : fn;
-    fs_[3 * p] = sl ? a0 : f0;
-    fs_[3 * p + 1] = sl ? a1 : f1;
-    fs_[3 * p + 2] = sl ? a2 : f2;
-    const double dn0 = dn_[p], e0 = ds_[3 * p], e1 = ds_[3 * p + 1], e2 = ds_[3 * p + 2];
-    dn_[p] = sl ? dn0 : dn0 + ddn;
-    ds_[3 * p] = sl ? e0 : e0 + d0;
-    ds_[3 * p + 1] = sl ? e1 : e1 + d1;
-    ds_[3 * p + 2] = sl ? e2 : e2 + d2;
-    force[3 * p] = fe0 + fd0;
-    force[3 * p + 1] = fe1 + fd1;
-    force[3 * p + 2] = fe2 + fd2;
-    ws += sl ? 0.0 : -(fe0 * u0 + fe1 * u1 + fe2 * u2);
-    wd += sl ? 0.0 : -(fd0 * u0 + fd1 * u1 + fd2 * u2);
+    slow[p] = blend(sl, 1.0, 0.0);
+    fn_[p] = blend(sl, fn0, fn);
+    fsx[p] = blend(sl, a0, f0);
+    fsy[p] = blend(sl, a1, f1);
+    fsz[p] = blend(sl, a2, f2);
+    const double dn0 = dn_[p], e0 = dsx[p], e1 = dsy[p], e2 = dsz[p];
+    dn_[p] = blend(sl, dn0, dn0 + ddn);
+    dsx[p] = blend(sl, e0, e0 + d0);
+    dsy[p] = blend(sl, e1, e1 + d1);
+    dsz[p] = blend(sl, e2, e2 + d2);
+    fox[p] = fe0 + fd0;
+    foy[p] = fe1 + fd1;
+    foz[p] = fe2 + fd2;
+    wsb[p] = blend(sl, 0.0, -(fe0 * u0 + fe1 * u1 + fe2 * u2));
+    wdb[p] = blend(sl, 0.0, -(fd0 * u0 + fd1 * u1 + fd2 * u2));
+  }
+  double ws = 0, wd = 0;
+  for (int p = 0; p < np; ++p) {
+    ws += wsb[p];
+    wd += wdb[p];
   }
   w[0] += ws;
   w[1] += wd;
@@ -281,7 +294,7 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
                              " is not a concrete node on at most 3 virtual surfaces");
           node_pairs_[3 * nd + fill[nd]++] = static_cast<std::int32_t>(2 * (3 * s + k) + side);
         }
-    sp_force_.assign(3 * (3 * nvs + 1), 0.0);
+    sp_force_.assign(3 * (3 * nvs + 1), 0.0);  // 3 planes of 3 nvs + 1
   }
   // Element -> its virtual surfaces (code s) and symmetry faces (code -1 - f), for erosion.
   {
@@ -351,7 +364,7 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
   }
   s_.alive.assign(ne, 1);
   s_.sp_fn.assign(3 * nvs, 0.0);
-  s_.sp_fs.assign(9 * nvs, 0.0);
+  s_.sp_fs.assign(9 * nvs, 0.0);  // planes: x of every pair, then y, then z
   s_.sp_dn.assign(3 * nvs, 0.0);
   s_.sp_ds.assign(9 * nvs, 0.0);
   s_.sp_broken.assign(3 * nvs, 0);
@@ -574,7 +587,7 @@ void Solver::separate_eroded() {
         for (int k = 0; k < 3; ++k) {
           s_.sp_broken[3 * code + k] = 2;
           s_.sp_fn[3 * code + k] = 0.0;
-          for (int i = 0; i < 3; ++i) s_.sp_fs[9 * code + 3 * k + i] = 0.0;
+          for (int i = 0; i < 3; ++i) s_.sp_fs[i * 3 * m_.num_vs() + 3 * code + k] = 0.0;
         }
       } else {
         // Broken, but still held off the plane by its mirror image (symmetry_forces).
@@ -611,13 +624,13 @@ void Solver::spring_forces() {
   double* sds = s_.sp_ds.data();
   std::uint8_t* sbr = s_.sp_broken.data();
   const double a_damp = beta > 0 && dt > 0 ? beta / dt : 0.0;
+  const std::int64_t npr = 3 * nvs, npf = npr + 1;  // the planes' lengths: pairs; pairs + the zero row
   const std::int64_t nblocks = (nvs + kSpringBlock - 1) / kSpringBlock;
   double w_spring = 0, w_damp = 0;
 #pragma omp parallel reduction(+ : w_spring, w_damp)
   {
     // Per-block buffers of the pairs' normals, relative increments, constants and forces.
-    double nrm[9 * kSpringBlock], dub[9 * kSpringBlock], kc[12 * kSpringBlock];
-    std::uint8_t slow[3 * kSpringBlock];
+    double nrm[9 * kSpringBlock], dub[9 * kSpringBlock], kc[15 * kSpringBlock], slow[3 * kSpringBlock];
     // Blocks dealt round-robin: the impact zone (yielding elements, broken pairs: the slow
     // path) is spread over the threads, deterministically for a given thread count.
 #pragma omp for schedule(static, 1)
@@ -644,17 +657,19 @@ void Solver::spring_forces() {
             dub[q + i * kB] = (vb[i] - va[i]) * dt;
           }
           for (int i = 0; i < 4; ++i) kc[q + i * kB] = c[i];
+          kc[q + 4 * kB] = sbr[3 * s + k] != 0 ? 1.0 : 0.0;  // as a double: no byte lanes in the kernel
         }
       }
       const std::int64_t p0 = 3 * s0;
       double w[2] = {0, 0};
-      springs_intact(np, nrm, dub, kc, tan_phi, a_damp, breakable, sfn + p0, sfs + 3 * p0, sdn + p0,
-                     sds + 3 * p0, sbr + p0, slow, pf + 3 * p0, w);
+      springs_intact(np, nrm, dub, kc, tan_phi, a_damp, breakable, sfn + p0, sfs + p0, sfs + npr + p0,
+                     sfs + 2 * npr + p0, sdn + p0, sds + p0, sds + npr + p0, sds + 2 * npr + p0, slow,
+                     pf + p0, pf + npf + p0, pf + 2 * npf + p0, w);
       w_spring += w[0];
       w_damp += w[1];
       // The rest (broken, breaking or slipping pairs) through the full kernel.
       for (int q = 0; q < np; ++q) {
-        if (!slow[q]) continue;
+        if (slow[q] == 0.0) continue;
         const std::int64_t p = p0 + q;
         const double* c = vc + 5 * (p / 3);
         SpringConsts sc{c[0], c[1], c[2], c[3], tan_phi, beta, breakable};
@@ -662,8 +677,15 @@ void Solver::spring_forces() {
         sc.lost_far = c[4];
         const double nq[3] = {nrm[q], nrm[q + kB], nrm[q + 2 * kB]};
         const double dq[3] = {dub[q], dub[q + kB], dub[q + 2 * kB]};
-        const SpringWork sw = semi_spring_step(sc, nq, dq, dt, sfn[p], &sfs[3 * p], sdn[p], &sds[3 * p],
-                                               sbr[p], pf + 3 * p);
+        double fsq[3] = {sfs[p], sfs[npr + p], sfs[2 * npr + p]};
+        double dsq[3] = {sds[p], sds[npr + p], sds[2 * npr + p]};
+        double fq[3];
+        const SpringWork sw = semi_spring_step(sc, nq, dq, dt, sfn[p], fsq, sdn[p], dsq, sbr[p], fq);
+        for (int i = 0; i < 3; ++i) {
+          sfs[i * npr + p] = fsq[i];
+          sds[i * npr + p] = dsq[i];
+          pf[i * npf + p] = fq[i];
+        }
         w_spring += sw.work;
         w_damp += sw.damping_work;
       }
@@ -674,18 +696,18 @@ void Solver::spring_forces() {
   // Gather per node: the forces of its (at most) 3 pairs in the pairs' order, +F on side b and
   // -F on side a (negation is exact); an unused entry points at a row of zeros.
   const std::int64_t nn = static_cast<std::int64_t>(m_.num_concrete_nodes);
-  const std::int32_t* npr = node_pairs_.data();
+  const std::int32_t* ndp = node_pairs_.data();
   double* f = f_.data();
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < nn; ++i) {
     double a0 = 0, a1 = 0, a2 = 0;
     for (int k = 0; k < 3; ++k) {
-      const std::int32_t c = npr[3 * i + k];
-      const double* q = pf + 3 * (c >> 1);
+      const std::int32_t c = ndp[3 * i + k];
+      const double* q = pf + (c >> 1);
       const bool b = c & 1;
       a0 += b ? q[0] : -q[0];
-      a1 += b ? q[1] : -q[1];
-      a2 += b ? q[2] : -q[2];
+      a1 += b ? q[npf] : -q[npf];
+      a2 += b ? q[2 * npf] : -q[2 * npf];
     }
     f[3 * i] += a0;
     f[3 * i + 1] += a1;
@@ -831,7 +853,7 @@ Energy Solver::energy() const {
   }
   for (std::size_t p = 0; p < 3 * nvs; ++p) {
     const double kn = m_.vs_kn[p / 3], ks = m_.vs_ks[p / 3];
-    const double* fs = &s_.sp_fs[3 * p];
+    const double fs[3] = {s_.sp_fs[p], s_.sp_fs[3 * nvs + p], s_.sp_fs[6 * nvs + p]};
     en.spring += 0.5 * (s_.sp_fn[p] * s_.sp_fn[p] / kn + (fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]) / ks);
   }
   for (std::size_t p = 0; p < 3 * m_.num_sym(); ++p)

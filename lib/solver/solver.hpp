@@ -44,9 +44,9 @@ struct SolverState {
   std::vector<double> mc;              ///< 4 per concrete element: C, T, gamma_p, eps_p
   std::vector<std::uint8_t> alive;     ///< per element: 0 once eroded
   std::vector<double> sp_fn;           ///< per node pair: normal force (compression positive)
-  std::vector<double> sp_fs;           ///< 3 per node pair: shear force on side b
+  std::vector<double> sp_fs;           ///< 3 per node pair: shear force on side b, as 3 planes (x of every pair, then y, z)
   std::vector<double> sp_dn;           ///< per node pair: normal deformation (opening positive)
-  std::vector<double> sp_ds;           ///< 3 per node pair: tangential deformation
+  std::vector<double> sp_ds;           ///< 3 per node pair: tangential deformation, as 3 planes like sp_fs
   std::vector<std::uint8_t> sp_broken; ///< per node pair
   std::vector<double> sym_fn;          ///< per symmetry node pair: normal force (compression positive)
   std::vector<double> sym_dn;          ///< per symmetry node pair: opening (2 x the node's distance off the plane)
@@ -116,8 +116,9 @@ class Solver {
   /// Per-surface constants of the spring loop, 5 per surface: kn, ks, T A/3, C A/3 and the
   /// separation distance of a broken pair (SpringConsts).
   std::vector<double> vs_const_;
-  /// Spring forces of this step, 3 per node pair (the force on side b; a gets -F), and a row
-  /// of zeros after the last pair. Each pair writes only its own row: no races.
+  /// Spring forces of this step: the force on side b of each node pair (a gets -F), as 3
+  /// planes of (pairs + 1): the last entry of each plane is a zero. Each pair writes only its
+  /// own entries: no races.
   std::vector<double> sp_force_;
   /// 3 per concrete node: its node pairs as 2 p + side (side 1: b), in the pairs' order; a block
   /// node lies on at most 3 faces of its block, so on at most 3 pairs. Unused: the zero row.

@@ -100,7 +100,7 @@ TEST(VirtualSurface, ShearedSlipsAtCAPlusFnTanPhi) {
     prescribe(s, m, slide);
     s.step();
     double fs = 0;
-    for (int q = 0; q < 3; ++q) fs += s.state().sp_fs[3 * q];
+    for (int q = 0; q < 3; ++q) fs += s.state().sp_fs[q];  // x plane (SolverState::sp_fs)
     peak = std::max(peak, std::abs(fs));
   }
   ASSERT_TRUE(s.state().sp_broken[0]);
@@ -112,7 +112,7 @@ TEST(VirtualSurface, ShearedSlipsAtCAPlusFnTanPhi) {
   }
   double fs = 0, fn = 0;
   for (int q = 0; q < 3; ++q) {
-    fs += s.state().sp_fs[3 * q];
+    fs += s.state().sp_fs[q];  // x plane (SolverState::sp_fs)
     fn += s.state().sp_fn[q];
   }
   EXPECT_NEAR(std::abs(fs) / (fn * std::tan(kConcrete.friction_deg * M_PI / 180)), 1.0, 1e-6);
