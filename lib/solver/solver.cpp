@@ -100,41 +100,53 @@ __attribute__((target_clones("avx2", "default"))) void springs_intact(
 // Elements per block of the element loop (the vectorised pass, then the rest one by one).
 constexpr int kElemBlock = 64;
 
+// Elements per lane pass of elements_elastic: its planes (66 x 32 doubles, 17 kB) stay in L1.
+constexpr int kElemLanes = 32;
+
 /// element_kernel on a block of concrete elements e0 .. e1 - 1 for the usual case: an element
 /// alive, not inverted, not eroded and whose trial stress mc_surely_elastic clears (elastic
-/// with the material law of Eq. 7: no principal stresses needed). Straight-line code that the
-/// compiler vectorises across elements (AVX2 clone where the CPU has it, no FMA): each lane does
-/// element_kernel's operations in its order, so the results are bit-identical to it. Any other
-/// element is flagged in slow[e - e0] with its stress untouched, for element_kernel itself.
-/// mc: the Mohr-Coulomb law (nullptr: linear elastic with ec, as element_kernel).
-__attribute__((target_clones("avx2", "default"))) void elements_elastic(
-    std::int64_t e0, std::int64_t e1, const double* __restrict x0, const double* __restrict u,
-    const double* __restrict v, const double* __restrict dm0inv, const double* __restrict v0,
-    const std::uint8_t* __restrict alive, double dt, double beta, double erode,
-    double* __restrict sig, const MohrCoulomb* mc, const double* __restrict mcs,
-    const ElasticConsts ec, double* __restrict f, std::uint8_t* __restrict slow,
-    double* __restrict w) {
-  const bool plastic = mc != nullptr;
-  const double tK = plastic ? mc->K : ec.K, tG = plastic ? mc->G : ec.G;  // the trial's moduli
-  const double tan_phi = plastic ? mc->tan_phi : 0.0;
-  const double N_phi = plastic ? mc->N_phi : 1.0, sqrt_N_phi = plastic ? mc->sqrt_N_phi : 1.0;
-  const double pc_inv_kappa = plastic ? mc->pc_inv_kappa : 0.0;
-  double wp = 0, wdmp = 0;
-#pragma omp simd reduction(+ : wp, wdmp)
-  for (std::int64_t e = e0; e < e1; ++e) {
-    const double* xe = x0 + 12 * e;
-    const double* ue = u + 12 * e;
-    const double* ve = v + 12 * e;
+/// with the material law of Eq. 7: no principal stresses needed). The elements' data are first
+/// copied into planes (one per component, kElemLanes elements each: x0 + u, v, Dm^-1, V0,
+/// alive, stress, C and T), then a straight-line pass over the lanes that the compiler
+/// vectorises 4 wide (AVX2 clone where the CPU has it, no FMA: each lane does element_kernel's
+/// operations in its order, so the results are bit-identical to it), then the forces and
+/// stresses are copied back. (Read in place, with a stride of 12, GCC 12 does not vectorise the
+/// loop at all.) Any other element is flagged in slow[e - e0] with its stress untouched, for
+/// element_kernel itself. mc: the Mohr-Coulomb law (nullptr: linear elastic with ec, as
+/// element_kernel). The loop is instantiated for erosion on/off and plastic/elastic (kErode,
+/// kPlastic): a loop-invariant `if` in it would stop the vectoriser.
+template <bool kErode, bool kPlastic>
+#if defined(__GNUC__)
+inline __attribute__((always_inline))
+#else
+inline
+#endif
+void elements_elastic_lanes(int n, const double* __restrict in, double* __restrict out, double dt,
+                            double beta, double erode, const MohrCoulomb* mc, const ElasticConsts ec) {
+  constexpr int L = kElemLanes;
+  // Planes of `in`: 0-11 x0 + u of the 4 nodes, 12-23 v, 24-32 Dm^-1 (row-major), 33 V0,
+  // 34 alive (1 or 0), 35-40 stress, 41 C, 42 T. Of `out`: 0-11 forces, 12-17 the updated
+  // stress, 18 slow (1 or 0), 19 stress work, 20 damping work.
+  const double tK = kPlastic ? mc->K : ec.K, tG = kPlastic ? mc->G : ec.G;  // the trial's moduli
+  const double tan_phi = kPlastic ? mc->tan_phi : 0.0;
+  const double N_phi = kPlastic ? mc->N_phi : 1.0, sqrt_N_phi = kPlastic ? mc->sqrt_N_phi : 1.0;
+  const double pc_inv_kappa = kPlastic ? mc->pc_inv_kappa : 0.0;
+  for (int j = 0; j < n; ++j) {
+    double xe[12], ve[12];
+    for (int q = 0; q < 12; ++q) {
+      xe[q] = in[q * L + j];
+      ve[q] = in[(12 + q) * L + j];
+    }
     // tet_gradients of the current configuration.
-    const double X0 = xe[0] + ue[0], X1 = xe[1] + ue[1], X2 = xe[2] + ue[2];
-    const double a[3] = {(xe[3] + ue[3]) - X0, (xe[4] + ue[4]) - X1, (xe[5] + ue[5]) - X2};
-    const double b[3] = {(xe[6] + ue[6]) - X0, (xe[7] + ue[7]) - X1, (xe[8] + ue[8]) - X2};
-    const double c[3] = {(xe[9] + ue[9]) - X0, (xe[10] + ue[10]) - X1, (xe[11] + ue[11]) - X2};
+    const double X0 = xe[0], X1 = xe[1], X2 = xe[2];
+    const double a[3] = {xe[3] - X0, xe[4] - X1, xe[5] - X2};
+    const double b[3] = {xe[6] - X0, xe[7] - X1, xe[8] - X2};
+    const double c[3] = {xe[9] - X0, xe[10] - X1, xe[11] - X2};
     const double bxc[3] = {b[1] * c[2] - b[2] * c[1], b[2] * c[0] - b[0] * c[2], b[0] * c[1] - b[1] * c[0]};
     const double cxa[3] = {c[1] * a[2] - c[2] * a[1], c[2] * a[0] - c[0] * a[2], c[0] * a[1] - c[1] * a[0]};
     const double axb[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
     const double det = a[0] * bxc[0] + a[1] * bxc[1] + a[2] * bxc[2];
-    const double id = det != 0 ? 1.0 / det : 0.0;
+    const double id = blend(det != 0, 1.0 / det, 0.0);
     double g[4][3];
     for (int i = 0; i < 3; ++i) {
       g[1][i] = bxc[i] * id;
@@ -143,37 +155,38 @@ __attribute__((target_clones("avx2", "default"))) void elements_elastic(
       g[0][i] = -(g[1][i] + g[2][i] + g[3][i]);
     }
     const double vol = det / 6.0;
-    bool sl = (alive[e] == 0) | !(vol > 1e-6 * v0[e]);
-    if (erode > 0) {
+    bool sl = (in[34 * L + j] == 0.0) | !(vol > 1e-6 * in[33 * L + j]);
+    if constexpr (kErode) {
       // The Green strain of the total deformation, as element_kernel.
-      const double* dm = dm0inv + 9 * e;
+      double dm[9];
+      for (int q = 0; q < 9; ++q) dm[q] = in[(24 + q) * L + j];
       const double ed[3][3] = {{a[0], a[1], a[2]}, {b[0], b[1], b[2]}, {c[0], c[1], c[2]}};
       double F[3][3];
       for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) {
+        for (int jj = 0; jj < 3; ++jj) {
           double s = 0;
-          for (int q = 0; q < 3; ++q) s += ed[q][i] * dm[3 * q + j];
-          F[i][j] = s;
+          for (int q = 0; q < 3; ++q) s += ed[q][i] * dm[3 * q + jj];
+          F[i][jj] = s;
         }
       double e2 = 0;
       for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) {
-          const double cc = F[0][i] * F[0][j] + F[1][i] * F[1][j] + F[2][i] * F[2][j];
-          const double E = 0.5 * (cc - (i == j ? 1.0 : 0.0));
+        for (int jj = 0; jj < 3; ++jj) {
+          const double cc = F[0][i] * F[0][jj] + F[1][i] * F[1][jj] + F[2][i] * F[2][jj];
+          const double E = 0.5 * (cc - (i == jj ? 1.0 : 0.0));
           e2 += E * E;
         }
       sl |= e2 > erode * erode;
     }
-    double L[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    double Lv[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
     for (int k = 0; k < 4; ++k)
       for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) L[i][j] += ve[3 * k + i] * g[k][j];
-    const double D[6] = {L[0][0], L[1][1], L[2][2], 0.5 * (L[0][1] + L[1][0]), 0.5 * (L[1][2] + L[2][1]),
-                         0.5 * (L[2][0] + L[0][2])};
-    const double w01 = 0.5 * (L[0][1] - L[1][0]), w12 = 0.5 * (L[1][2] - L[2][1]),
-                 w20 = 0.5 * (L[2][0] - L[0][2]);
-    double* se = sig + 6 * e;
-    const double s00 = se[0], s11 = se[1], s22 = se[2], s01 = se[3], s12 = se[4], s20 = se[5];
+        for (int jj = 0; jj < 3; ++jj) Lv[i][jj] += ve[3 * k + i] * g[k][jj];
+    const double D[6] = {Lv[0][0], Lv[1][1], Lv[2][2], 0.5 * (Lv[0][1] + Lv[1][0]), 0.5 * (Lv[1][2] + Lv[2][1]),
+                         0.5 * (Lv[2][0] + Lv[0][2])};
+    const double w01 = 0.5 * (Lv[0][1] - Lv[1][0]), w12 = 0.5 * (Lv[1][2] - Lv[2][1]),
+                 w20 = 0.5 * (Lv[2][0] - Lv[0][2]);
+    const double s00 = in[35 * L + j], s11 = in[36 * L + j], s22 = in[37 * L + j], s01 = in[38 * L + j],
+                 s12 = in[39 * L + j], s20 = in[40 * L + j];
     const double r00 = 2.0 * (w01 * s01 - w20 * s20);
     const double r11 = 2.0 * (-w01 * s01 + w12 * s12);
     const double r22 = 2.0 * (w20 * s20 - w12 * s12);
@@ -184,26 +197,78 @@ __attribute__((target_clones("avx2", "default"))) void elements_elastic(
     double deps[6];
     for (int q = 0; q < 6; ++q) deps[q] = D[q] * dt;
     elastic_update(tK, tG, st, deps);
-    if (plastic) {
+    if constexpr (kPlastic) {
       // MohrCoulomb::tension_cap and mc_surely_elastic, in masks.
-      const double C = mcs[4 * e], T = mcs[4 * e + 1];
-      const double apex = tan_phi > 0.0 ? C / tan_phi : T;
-      const double Tc = tan_phi > 0.0 ? (T < apex ? T : apex) : T;
+      const double C = in[41 * L + j], T = in[42 * L + j];
+      const double apex = blend(tan_phi > 0.0, C / tan_phi, T);
+      const double Tc = blend(tan_phi > 0.0, blend(T < apex, T, apex), T);
       const double p = (st[0] + st[1] + st[2]) * (1.0 / 3.0);
       const double dx = st[0] - p, dy = st[1] - p, dz = st[2] - p;
       const double ss = dx * dx + dy * dy + dz * dz + 2.0 * (st[3] * st[3] + st[4] * st[4] + st[5] * st[5]);
       const double room_t = Tc - p;
       const double room_s = (p * (1.0 - N_phi) + 2.0 * C * sqrt_N_phi) * pc_inv_kappa;
-      const double room = room_t < room_s ? room_t : room_s;
+      const double room = blend(room_t < room_s, room_t, room_s);
       const bool elastic = (room > 0.0) & ((2.0 / 3.0) * ss < room * room * (1.0 - 1e-10));
       sl |= !elastic;
     }
-    double pw, dw;
-    damped_nodal_forces(ec, beta, D, deps, st, vol, g, f + 12 * e, pw, dw);
-    for (int q = 0; q < 6; ++q) se[q] = sl ? se[q] : st[q];
-    slow[e - e0] = sl;
-    wp += sl ? 0.0 : pw;
-    wdmp += sl ? 0.0 : dw;
+    double pw, dw, fe[12];
+    damped_nodal_forces(ec, beta, D, deps, st, vol, g, fe, pw, dw);
+    for (int q = 0; q < 12; ++q) out[q * L + j] = fe[q];
+    for (int q = 0; q < 6; ++q) out[(12 + q) * L + j] = st[q];
+    out[18 * L + j] = blend(sl, 1.0, 0.0);
+    out[19 * L + j] = pw;
+    out[20 * L + j] = dw;
+  }
+}
+
+__attribute__((target_clones("avx2", "default"))) void elements_elastic(
+    std::int64_t e0, std::int64_t e1, const double* __restrict x0, const double* __restrict u,
+    const double* __restrict v, const double* __restrict dm0inv, const double* __restrict v0,
+    const std::uint8_t* __restrict alive, double dt, double beta, double erode,
+    double* __restrict sig, const MohrCoulomb* mc, const double* __restrict mcs,
+    const ElasticConsts ec, double* __restrict f, std::uint8_t* __restrict slow,
+    double* __restrict w) {
+  constexpr int L = kElemLanes;
+  const bool plastic = mc != nullptr, eroding = erode > 0;
+  double in[43 * L], out[21 * L];
+  double wp = 0, wdmp = 0;
+  for (std::int64_t l0 = e0; l0 < e1; l0 += L) {
+    const int n = static_cast<int>(std::min<std::int64_t>(L, e1 - l0));
+    for (int j = 0; j < n; ++j) {
+      const std::int64_t e = l0 + j;
+      for (int q = 0; q < 12; ++q) {
+        in[q * L + j] = x0[12 * e + q] + u[12 * e + q];
+        in[(12 + q) * L + j] = v[12 * e + q];
+      }
+      if (eroding)
+        for (int q = 0; q < 9; ++q) in[(24 + q) * L + j] = dm0inv[9 * e + q];
+      in[33 * L + j] = v0[e];
+      in[34 * L + j] = alive[e] != 0 ? 1.0 : 0.0;
+      for (int q = 0; q < 6; ++q) in[(35 + q) * L + j] = sig[6 * e + q];
+      if (plastic) {
+        in[41 * L + j] = mcs[4 * e];
+        in[42 * L + j] = mcs[4 * e + 1];
+      }
+    }
+    if (eroding && plastic)
+      elements_elastic_lanes<true, true>(n, in, out, dt, beta, erode, mc, ec);
+    else if (eroding)
+      elements_elastic_lanes<true, false>(n, in, out, dt, beta, erode, mc, ec);
+    else if (plastic)
+      elements_elastic_lanes<false, true>(n, in, out, dt, beta, erode, mc, ec);
+    else
+      elements_elastic_lanes<false, false>(n, in, out, dt, beta, erode, mc, ec);
+    // Back into the elements; the work terms summed in the elements' order.
+    for (int j = 0; j < n; ++j) {
+      const std::int64_t e = l0 + j;
+      const bool sl = out[18 * L + j] != 0.0;
+      for (int q = 0; q < 12; ++q) f[12 * e + q] = out[q * L + j];
+      if (!sl)
+        for (int q = 0; q < 6; ++q) sig[6 * e + q] = out[(12 + q) * L + j];
+      slow[e - e0] = sl;
+      wp += blend(sl, 0.0, out[19 * L + j]);
+      wdmp += blend(sl, 0.0, out[20 * L + j]);
+    }
   }
   w[0] += wp;
   w[1] += wdmp;
