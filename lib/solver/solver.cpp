@@ -26,21 +26,24 @@ std::string at(const SolverState& s) {
 constexpr int kSpringBlock = 128;
 constexpr int kB = 3 * kSpringBlock;  // node pairs per block: the stride of the buffers' planes
 
-/// The semi-spring kernel (semi_spring_step) on a block of np node pairs for the usual case, an
-/// intact pair that neither breaks nor slips this step, as straight-line code the compiler
-/// vectorises across pairs (an AVX2 clone where the CPU has it; no FMA, so every lane does the
-/// scalar kernel's operations in its order and the results are bit-identical to it). A pair
-/// that is broken, or that the checks of Eq. 16 cannot clear, is flagged in slow[] (1.0) with
-/// its state left untouched, for semi_spring_step itself. nrm, du: 3 planes of kB (x, y, z of
-/// each pair); kc: 5 planes, kn, ks, T A, C A and broken (1.0 or 0.0); fn, fs (x, y, z planes),
-/// dn, ds (x, y, z): the pairs' state (SolverState); fo (x, y, z): the force on b, out (only
-/// for pairs not flagged); w: the spring and damping work of the pairs done here, added.
-/// Every array is doubles read with unit stride and every select is a blend (core/blend.hpp):
-/// the loop vectorises 4 wide with AVX2 (a byte array in it would make GCC take 32 pairs at
-/// once and spill).
+/// The semi-spring kernel (semi_spring_step) on a block of np node pairs for the usual cases:
+/// an intact pair that neither breaks nor slips this step, and a broken pair that is open (or
+/// separated for good) and so carries nothing. Straight-line code the compiler vectorises
+/// across pairs (an AVX2 clone where the CPU has it; no FMA, so every lane does the scalar
+/// kernel's operations in its order and the results are bit-identical to it). Any other pair
+/// (breaking, slipping, or a closed crack in contact) is flagged in slow[] (1.0) with its state
+/// left untouched, for semi_spring_step itself; an open pair that must now be separated for
+/// good is flagged 2.0 (the caller sets its broken flag). nrm, du: 3 planes of kB (x, y, z of
+/// each pair); kc: 6 planes, kn, ks, T A, C A, the broken flag (0, 1, 2) and the separation
+/// distance lost_far; lost: the closing beyond which a broken pair separates (SpringConsts);
+/// fn, fs (x, y, z planes), dn, ds (x, y, z): the pairs' state (SolverState); fo (x, y, z): the
+/// force on b, out (only for pairs not flagged 1); w: the spring and damping work of the pairs
+/// done here, added. Every array is doubles read with unit stride and every select is a blend
+/// (core/blend.hpp): the loop vectorises 4 wide with AVX2 (a byte array in it would make GCC
+/// take 32 pairs at once and spill).
 __attribute__((target_clones("avx2", "default"))) void springs_intact(
     int np, const double* __restrict nrm, const double* __restrict du, const double* __restrict kc,
-    double tan_phi, double a_damp, bool breakable, double* __restrict fn_, double* __restrict fsx,
+    double tan_phi, double a_damp, bool breakable, double lost, double* __restrict fn_, double* __restrict fsx,
     double* __restrict fsy, double* __restrict fsz, double* __restrict dn_, double* __restrict dsx,
     double* __restrict dsy, double* __restrict dsz, double* __restrict slow, double* __restrict fox, double* __restrict foy,
     double* __restrict foz, double* __restrict w) {
@@ -52,7 +55,8 @@ __attribute__((target_clones("avx2", "default"))) void springs_intact(
     const double n0 = nrm[p], n1 = nrm[p + kB], n2 = nrm[p + 2 * kB];
     const double u0 = du[p], u1 = du[p + kB], u2 = du[p + 2 * kB];
     const double kn = kc[p], ks = kc[p + kB], TA = kc[p + 2 * kB], CA = kc[p + 3 * kB];
-    const bool broken = kc[p + 4 * kB] != 0.0;
+    const double br = kc[p + 4 * kB], lost_far = kc[p + 5 * kB];
+    const bool broken = br != 0.0;
     const double ddn = u0 * n0 + u1 * n1 + u2 * n2;
     const double d0 = u0 - ddn * n0, d1 = u1 - ddn * n1, d2 = u2 - ddn * n2;
     const double fn0 = fn_[p], a0 = fsx[p], a1 = fsy[p], a2 = fsz[p];
@@ -67,26 +71,34 @@ __attribute__((target_clones("avx2", "default"))) void springs_intact(
     // semi_spring_step's tests of Eq. 16, as masks (no branches: the loop vectorises).
     const bool tension = (-fn > 0) & (-fn >= TA);
     const bool inside = (cap > 0) & (mag2 < cap * cap * (1.0 - 1e-10));
-    const bool sl = broken | (breakable & (tension | !inside));
+    const bool intact_ok = !broken & !(breakable & (tension | !inside));
+    // A broken pair that is open (or no longer paired) carries nothing: semi_spring_step only
+    // adds the increment to its deformation and zeroes its forces (a closed one is for it).
+    const double dn0 = dn_[p], e0 = dsx[p], e1 = dsy[p], e2 = dsz[p];
+    const double dnn = dn0 + ddn, e0n = e0 + d0, e1n = e1 + d1, e2n = e2 + d2;
+    const bool lost_now = (br == 1.0) & ((dnn < -lost) | (dnn * dnn + e0n * e0n + e1n * e1n + e2n * e2n > lost_far * lost_far));
+    const bool open = broken & !((br == 1.0) & !lost_now & (dnn < 0));
+    const bool sl = !(intact_ok | open);
     const double kd = kn * ddn;
     const double fd0 = -a_damp * (kd * n0 + ks * d0), fd1 = -a_damp * (kd * n1 + ks * d1),
                  fd2 = -a_damp * (kd * n2 + ks * d2);
     const double fe0 = fn * n0 + f0, fe1 = fn * n1 + f1, fe2 = fn * n2 + f2;
-    slow[p] = blend(sl, 1.0, 0.0);
-    fn_[p] = blend(sl, fn0, fn);
-    fsx[p] = blend(sl, a0, f0);
-    fsy[p] = blend(sl, a1, f1);
-    fsz[p] = blend(sl, a2, f2);
-    const double dn0 = dn_[p], e0 = dsx[p], e1 = dsy[p], e2 = dsz[p];
-    dn_[p] = blend(sl, dn0, dn0 + ddn);
-    dsx[p] = blend(sl, e0, e0 + d0);
-    dsy[p] = blend(sl, e1, e1 + d1);
-    dsz[p] = blend(sl, e2, e2 + d2);
-    fox[p] = fe0 + fd0;
-    foy[p] = fe1 + fd1;
-    foz[p] = fe2 + fd2;
-    wsb[p] = blend(sl, 0.0, -(fe0 * u0 + fe1 * u1 + fe2 * u2));
-    wdb[p] = blend(sl, 0.0, -(fd0 * u0 + fd1 * u1 + fd2 * u2));
+    // slow: 1 for semi_spring_step, 2 for an open pair now separated for good, 0 done.
+    slow[p] = blend(sl, 1.0, blend(lost_now, 2.0, 0.0));
+    fn_[p] = blend(sl, fn0, blend(open, 0.0, fn));
+    fsx[p] = blend(sl, a0, blend(open, 0.0, f0));
+    fsy[p] = blend(sl, a1, blend(open, 0.0, f1));
+    fsz[p] = blend(sl, a2, blend(open, 0.0, f2));
+    dn_[p] = blend(sl, dn0, dnn);
+    dsx[p] = blend(sl, e0, e0n);
+    dsy[p] = blend(sl, e1, e1n);
+    dsz[p] = blend(sl, e2, e2n);
+    fox[p] = blend(open, 0.0, fe0 + fd0);
+    foy[p] = blend(open, 0.0, fe1 + fd1);
+    foz[p] = blend(open, 0.0, fe2 + fd2);
+    // An open pair's work is exactly +0 in semi_spring_step (fe = +0): adding 0.0 here is the same.
+    wsb[p] = blend(sl | open, 0.0, -(fe0 * u0 + fe1 * u1 + fe2 * u2));
+    wdb[p] = blend(sl | open, 0.0, -(fd0 * u0 + fd1 * u1 + fd2 * u2));
   }
   double ws = 0, wd = 0;
   for (int p = 0; p < np; ++p) {
@@ -695,7 +707,7 @@ void Solver::spring_forces() {
 #pragma omp parallel reduction(+ : w_spring, w_damp)
   {
     // Per-block buffers of the pairs' normals, relative increments, constants and forces.
-    double nrm[9 * kSpringBlock], dub[9 * kSpringBlock], kc[15 * kSpringBlock], slow[3 * kSpringBlock];
+    double nrm[9 * kSpringBlock], dub[9 * kSpringBlock], kc[18 * kSpringBlock], slow[3 * kSpringBlock];
     // Blocks dealt round-robin: the impact zone (yielding elements, broken pairs: the slow
     // path) is spread over the threads, deterministically for a given thread count.
 #pragma omp for schedule(static, 1)
@@ -722,12 +734,13 @@ void Solver::spring_forces() {
             dub[q + i * kB] = (vb[i] - va[i]) * dt;
           }
           for (int i = 0; i < 4; ++i) kc[q + i * kB] = c[i];
-          kc[q + 4 * kB] = sbr[3 * s + k] != 0 ? 1.0 : 0.0;  // as a double: no byte lanes in the kernel
+          kc[q + 4 * kB] = sbr[3 * s + k];  // as a double (0, 1, 2): no byte lanes in the kernel
+          kc[q + 5 * kB] = c[4];
         }
       }
       const std::int64_t p0 = 3 * s0;
       double w[2] = {0, 0};
-      springs_intact(np, nrm, dub, kc, tan_phi, a_damp, breakable, sfn + p0, sfs + p0, sfs + npr + p0,
+      springs_intact(np, nrm, dub, kc, tan_phi, a_damp, breakable, lost_close, sfn + p0, sfs + p0, sfs + npr + p0,
                      sfs + 2 * npr + p0, sdn + p0, sds + p0, sds + npr + p0, sds + 2 * npr + p0, slow,
                      pf + p0, pf + npf + p0, pf + 2 * npf + p0, w);
       w_spring += w[0];
@@ -735,6 +748,10 @@ void Solver::spring_forces() {
       // The rest (broken, breaking or slipping pairs) through the full kernel.
       for (int q = 0; q < np; ++q) {
         if (slow[q] == 0.0) continue;
+        if (slow[q] == 2.0) {  // open, and now too far from its partner: separated for good
+          sbr[p0 + q] = 2;
+          continue;
+        }
         const std::int64_t p = p0 + q;
         const double* c = vc + 5 * (p / 3);
         SpringConsts sc{c[0], c[1], c[2], c[3], tan_phi, beta, breakable};
