@@ -180,8 +180,8 @@ void write_run(const std::string& path, const Model& model, const Solver& s, con
   const SolverState& st = s.state();
   // Final interface state for the crack analysis (Sec. 3.2, Eq. 21).
   std::vector<double> ds_mag(st.sp_dn.size());
-  for (std::size_t p2 = 0; p2 < ds_mag.size(); ++p2) {
-    const std::size_t n = ds_mag.size();
+  const std::size_t n = ds_mag.size();  // sp_ds: 3 planes of n
+  for (std::size_t p2 = 0; p2 < n; ++p2) {
     const double d[3] = {st.sp_ds[p2], st.sp_ds[n + p2], st.sp_ds[2 * n + p2]};
     ds_mag[p2] = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
   }

@@ -357,8 +357,8 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
   }
   {
     // Node -> its node pairs, 2 p + side (side 1: b), in the order of the pairs' indices (the
-    // order of the gather, spring_forces); unused entries point at the zero row after the last
-    // pair, as side b (+0.0: a sum with it is the sum without it, bit for bit).
+    // order of the gather, spring_forces); unused entries point at the zero entry after the last
+    // pair of each plane, as side b (+0.0: a sum with it is the sum without it, bit for bit).
     const std::int32_t none = static_cast<std::int32_t>(2 * 3 * nvs + 1);
     node_pairs_.assign(3 * m_.num_concrete_nodes, none);
     std::vector<std::int32_t> fill(nn, 0);
@@ -701,7 +701,7 @@ void Solver::spring_forces() {
   double* sds = s_.sp_ds.data();
   std::uint8_t* sbr = s_.sp_broken.data();
   const double a_damp = beta > 0 && dt > 0 ? beta / dt : 0.0;
-  const std::int64_t npr = 3 * nvs, npf = npr + 1;  // the planes' lengths: pairs; pairs + the zero row
+  const std::int64_t npr = 3 * nvs, npf = npr + 1;  // the planes' lengths: pairs; pairs + the zero entry
   const std::int64_t nblocks = (nvs + kSpringBlock - 1) / kSpringBlock;
   double w_spring = 0, w_damp = 0;
 #pragma omp parallel reduction(+ : w_spring, w_damp)

@@ -121,7 +121,7 @@ class Solver {
   /// own entries: no races.
   std::vector<double> sp_force_;
   /// 3 per concrete node: its node pairs as 2 p + side (side 1: b), in the pairs' order; a block
-  /// node lies on at most 3 faces of its block, so on at most 3 pairs. Unused: the zero row.
+  /// node lies on at most 3 faces of its block, so on at most 3 pairs. Unused: the planes' last (zero) entry.
   /// The gather is a dense sum per node in the pairs' order (deterministic for any thread count).
   std::vector<std::int32_t> node_pairs_;
   std::vector<std::int32_t> proj_nodes_;
