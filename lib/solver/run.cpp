@@ -61,21 +61,18 @@ void record_frame(const Solver& s, Recorder& r) {
 }
 
 // The solver keeps sp_fs and sp_ds as 3 planes (x of every pair, then y, z); files hold them as
-// the (pairs, 3) tables they have always been.
-std::vector<double> planes_to_rows(const std::vector<double>& a) {
+// the (pairs, 3) tables they have always been. to_rows: planes -> rows, else rows -> planes.
+std::vector<double> transpose3(const std::vector<double>& a, bool to_rows) {
   const std::size_t n = a.size() / 3;
   std::vector<double> r(a.size());
   for (std::size_t p = 0; p < n; ++p)
-    for (int i = 0; i < 3; ++i) r[3 * p + i] = a[i * n + p];
+    for (int i = 0; i < 3; ++i) {
+      if (to_rows)
+        r[3 * p + i] = a[i * n + p];
+      else
+        r[i * n + p] = a[3 * p + i];
+    }
   return r;
-}
-
-std::vector<double> rows_to_planes(const std::vector<double>& r) {
-  const std::size_t n = r.size() / 3;
-  std::vector<double> a(r.size());
-  for (std::size_t p = 0; p < n; ++p)
-    for (int i = 0; i < 3; ++i) a[i * n + p] = r[3 * p + i];
-  return a;
 }
 
 void write_state(h5::File& f, const std::string& g, const SolverState& st) {
@@ -85,9 +82,9 @@ void write_state(h5::File& f, const std::string& g, const SolverState& st) {
   f.write(g + "/mc", st.mc, 4);
   f.write(g + "/alive", st.alive);
   f.write(g + "/sp_fn", st.sp_fn);
-  f.write(g + "/sp_fs", planes_to_rows(st.sp_fs), 3);
+  f.write(g + "/sp_fs", transpose3(st.sp_fs, true), 3);
   f.write(g + "/sp_dn", st.sp_dn);
-  f.write(g + "/sp_ds", planes_to_rows(st.sp_ds), 3);
+  f.write(g + "/sp_ds", transpose3(st.sp_ds, true), 3);
   f.write(g + "/sp_broken", st.sp_broken);
   f.write(g + "/sym_fn", st.sym_fn);
   f.write(g + "/sym_dn", st.sym_dn);
@@ -115,8 +112,8 @@ void read_state(const h5::File& f, const std::string& g, SolverState& st) {
   read_same(f, g + "/sp_fs", st.sp_fs);
   read_same(f, g + "/sp_dn", st.sp_dn);
   read_same(f, g + "/sp_ds", st.sp_ds);
-  st.sp_fs = rows_to_planes(st.sp_fs);
-  st.sp_ds = rows_to_planes(st.sp_ds);
+  st.sp_fs = transpose3(st.sp_fs, false);
+  st.sp_ds = transpose3(st.sp_ds, false);
   read_same(f, g + "/sp_broken", st.sp_broken);
   read_same(f, g + "/sym_fn", st.sym_fn);
   read_same(f, g + "/sym_dn", st.sym_dn);

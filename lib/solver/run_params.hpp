@@ -35,6 +35,9 @@ struct RunParams {
   std::int64_t checkpoint_every = 0;  ///< steps between checkpoints (0: none)
   std::int64_t max_steps = 0;         ///< stop after this many steps (0: no limit)
   bool quiet = false;
+  /// Tests only: every element and node pair through element_kernel and semi_spring_step, the
+  /// vectorised passes of the solver off (they must give the same bits).
+  bool scalar_kernels = false;
 };
 
 }  // namespace cdem

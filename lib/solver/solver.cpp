@@ -112,7 +112,7 @@ __attribute__((target_clones("avx2", "default"))) void springs_intact(
 // Elements per block of the element loop (the vectorised pass, then the rest one by one).
 constexpr int kElemBlock = 64;
 
-// Elements per lane pass of elements_elastic: its planes (66 x 32 doubles, 17 kB) stay in L1.
+// Elements per lane pass of elements_elastic: its planes (64 x 32 doubles, 16 kB) stay in L1.
 constexpr int kElemLanes = 32;
 
 /// element_kernel on a block of concrete elements e0 .. e1 - 1 for the usual case: an element
@@ -591,8 +591,11 @@ void Solver::element_forces() {
     for (std::int64_t b = 0; b < nblocks; ++b) {
       const std::int64_t e0 = b * kElemBlock, e1 = std::min(nce, e0 + kElemBlock);
       double w[2] = {0, 0};
-      elements_elastic(e0, e1, x0, u, v, elem_dm0inv_.data(), elem_v0_.data(), s_.alive.data(), dt,
-                       beta, erode, s_.sig.data(), plastic ? &mc_ : nullptr, s_.mc.data(), ec, f, slow, w);
+      if (p_.scalar_kernels)
+        std::fill(slow, slow + (e1 - e0), std::uint8_t{1});
+      else
+        elements_elastic(e0, e1, x0, u, v, elem_dm0inv_.data(), elem_v0_.data(), s_.alive.data(), dt,
+                         beta, erode, s_.sig.data(), plastic ? &mc_ : nullptr, s_.mc.data(), ec, f, slow, w);
       w_elem += w[0];
       w_damp += w[1];
       // The rest one by one: dead, eroding, inverted or possibly yielding elements.
@@ -740,9 +743,12 @@ void Solver::spring_forces() {
       }
       const std::int64_t p0 = 3 * s0;
       double w[2] = {0, 0};
-      springs_intact(np, nrm, dub, kc, tan_phi, a_damp, breakable, lost_close, sfn + p0, sfs + p0, sfs + npr + p0,
-                     sfs + 2 * npr + p0, sdn + p0, sds + p0, sds + npr + p0, sds + 2 * npr + p0, slow,
-                     pf + p0, pf + npf + p0, pf + 2 * npf + p0, w);
+      if (p_.scalar_kernels)
+        std::fill(slow, slow + np, 1.0);
+      else
+        springs_intact(np, nrm, dub, kc, tan_phi, a_damp, breakable, lost_close, sfn + p0, sfs + p0,
+                       sfs + npr + p0, sfs + 2 * npr + p0, sdn + p0, sds + p0, sds + npr + p0,
+                       sds + 2 * npr + p0, slow, pf + p0, pf + npf + p0, pf + 2 * npf + p0, w);
       w_spring += w[0];
       w_damp += w[1];
       // The rest (broken, breaking or slipping pairs) through the full kernel.
@@ -776,7 +782,7 @@ void Solver::spring_forces() {
   work_local_[kWorkSpring] += w_spring;
   work_local_[kWorkDamp] += w_damp;
   // Gather per node: the forces of its (at most) 3 pairs in the pairs' order, +F on side b and
-  // -F on side a (negation is exact); an unused entry points at a row of zeros.
+  // -F on side a (negation is exact); an unused entry points at the planes' zero entry.
   const std::int64_t nn = static_cast<std::int64_t>(m_.num_concrete_nodes);
   const std::int32_t* ndp = node_pairs_.data();
   double* f = f_.data();

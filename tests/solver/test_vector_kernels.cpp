@@ -1,0 +1,70 @@
+// The solver's vectorised passes (elements_elastic, springs_intact in solver.cpp) against the
+// scalar law they stand in for (element_kernel, semi_spring_step): a steel block driven into a
+// concrete block hard enough to yield, crack, open and close cracks and erode elements, run
+// once with the vector passes and once with every element and node pair through the scalar
+// kernels (RunParams::scalar_kernels). The states must agree bit for bit.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "model/model.hpp"
+#include "solver/solver.hpp"
+#include "structured_mesh.hpp"
+
+using namespace cdem;
+
+namespace {
+const MaterialParams kConcrete{2500, 33.1e9, 0.2, 12.1e6, 1.0e6, 40, 10};
+const MaterialParams kSteel{7850, 196e9, 0.3, 0, 0, 0, 0};
+
+template <class T>
+std::int64_t count_if_eq(const std::vector<T>& a, T v) {
+  return std::count(a.begin(), a.end(), v);
+}
+}  // namespace
+
+TEST(VectorKernels, BitIdenticalToTheScalarLaw) {
+  TetMesh mesh = test::box_mesh(6, 6, 6, {0, 0, -0.03}, {0.03, 0.03, 0}, Part::Target);
+  test::append(mesh, test::box_mesh(2, 2, 2, {0.0, 0.0, 0}, {0.01, 0.01, 0.01}, Part::Projectile));
+  ModelParams mp;
+  mp.velocity = 800;
+  mp.quarter = false;
+  Model m = build_model(mesh, kConcrete, kSteel, mp);
+  RunParams pv;
+  pv.stop_at_rest = false;
+  pv.rigid_projectile = true;  // a deformable steel cube this fast inverts its elements
+  RunParams ps = pv;
+  ps.scalar_kernels = true;
+  Solver sv(m, pv), ss(m, ps);
+  std::int64_t max_closed = 0;
+  for (int k = 0; k < 3000; ++k) {
+    sv.step();
+    ss.step();
+    const SolverState& a = sv.state();
+    std::int64_t closed = 0;
+    for (std::size_t p = 0; p < a.sp_broken.size(); ++p) closed += a.sp_broken[p] == 1 && a.sp_dn[p] < 0;
+    max_closed = std::max(max_closed, closed);
+  }
+  const SolverState& a = sv.state();
+  const SolverState& b = ss.state();
+  // The run went through every path: yielding and eroded elements, broken pairs open, closed
+  // and separated for good (else the comparison would prove little).
+  std::int64_t yielded = 0;
+  for (std::size_t e = 0; e < a.mc.size() / 4; ++e) yielded += a.mc[4 * e + 2] > 0;
+  EXPECT_GT(yielded, 0);
+  EXPECT_GT(count_if_eq<std::uint8_t>(a.alive, 0), 0) << "no element eroded";
+  EXPECT_GT(count_if_eq<std::uint8_t>(a.sp_broken, 1), 0) << "no broken pair";
+  EXPECT_GT(count_if_eq<std::uint8_t>(a.sp_broken, 2), 0) << "no pair separated for good";
+  EXPECT_GT(max_closed, 0) << "no closed crack";
+  // Bit for bit (EXPECT_EQ on the vectors: exact equality of every double).
+  EXPECT_EQ(a.u, b.u);
+  EXPECT_EQ(a.v, b.v);
+  EXPECT_EQ(a.sig, b.sig);
+  EXPECT_EQ(a.mc, b.mc);
+  EXPECT_EQ(a.alive, b.alive);
+  EXPECT_EQ(a.sp_fn, b.sp_fn);
+  EXPECT_EQ(a.sp_fs, b.sp_fs);
+  EXPECT_EQ(a.sp_dn, b.sp_dn);
+  EXPECT_EQ(a.sp_ds, b.sp_ds);
+  EXPECT_EQ(a.sp_broken, b.sp_broken);
+}
