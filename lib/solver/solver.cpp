@@ -34,8 +34,9 @@ constexpr int kB = 3 * kSpringBlock;  // node pairs per block: the stride of the
 /// (breaking, slipping, or a closed crack in contact) is flagged in slow[] (1.0) with its state
 /// left untouched, for semi_spring_step itself; an open pair that must now be separated for
 /// good is flagged 2.0 (the caller sets its broken flag). nrm, du: 3 planes of kB (x, y, z of
-/// each pair); kc: 6 planes, kn, ks, T A, C A, the broken flag (0, 1, 2) and the separation
-/// distance lost_far; lost: the closing beyond which a broken pair separates (SpringConsts);
+/// each pair); kc: the pairs' constants (Solver::pair_const_ from the block's first pair), 5
+/// planes kcs apart, kn, ks, T A, C A and the separation distance lost_far; brk: the broken
+/// flag (0, 1, 2) as a double; lost: the closing beyond which a broken pair separates (SpringConsts);
 /// fn, fs (x, y, z planes), dn, ds (x, y, z): the pairs' state (SolverState); fo (x, y, z): the
 /// force on b, out (only for pairs not flagged 1); w: the spring and damping work of the pairs
 /// done here, added. Every array is doubles read with unit stride and every select is a blend
@@ -43,7 +44,7 @@ constexpr int kB = 3 * kSpringBlock;  // node pairs per block: the stride of the
 /// take 32 pairs at once and spill).
 __attribute__((target_clones("avx2", "default"))) void springs_intact(
     int np, const double* __restrict nrm, const double* __restrict du, const double* __restrict kc,
-    double tan_phi, double a_damp, bool breakable, double lost, double* __restrict fn_, double* __restrict fsx,
+    std::int64_t kcs, const double* __restrict brk, double tan_phi, double a_damp, bool breakable, double lost, double* __restrict fn_, double* __restrict fsx,
     double* __restrict fsy, double* __restrict fsz, double* __restrict dn_, double* __restrict dsx,
     double* __restrict dsy, double* __restrict dsz, double* __restrict slow, double* __restrict fox, double* __restrict foy,
     double* __restrict foz, double* __restrict w) {
@@ -54,8 +55,8 @@ __attribute__((target_clones("avx2", "default"))) void springs_intact(
   for (int p = 0; p < np; ++p) {
     const double n0 = nrm[p], n1 = nrm[p + kB], n2 = nrm[p + 2 * kB];
     const double u0 = du[p], u1 = du[p + kB], u2 = du[p + 2 * kB];
-    const double kn = kc[p], ks = kc[p + kB], TA = kc[p + 2 * kB], CA = kc[p + 3 * kB];
-    const double br = kc[p + 4 * kB], lost_far = kc[p + 5 * kB];
+    const double kn = kc[p], ks = kc[p + kcs], TA = kc[p + 2 * kcs], CA = kc[p + 3 * kcs];
+    const double br = brk[p], lost_far = kc[p + 4 * kcs];
     const bool broken = br != 0.0;
     const double ddn = u0 * n0 + u1 * n1 + u2 * n2;
     const double d0 = u0 - ddn * n0, d1 = u1 - ddn * n1, d2 = u2 - ddn * n2;
@@ -108,6 +109,28 @@ __attribute__((target_clones("avx2", "default"))) void springs_intact(
   w[0] += ws;
   w[1] += wd;
 }
+
+/// Central differences (Eq. 17-19) on n degrees of freedom: v += (f / m - alpha v) dt, u += v dt,
+/// with im = 1 / m per degree of freedom. One flat loop the compiler vectorises (AVX2 clone, no
+/// FMA: the scalar operations in their order). Returns 1 if a displacement is not finite
+/// (|u| <= max is false for inf and NaN); the caller locates it.
+__attribute__((target_clones("avx2", "default"))) int integrate_dofs(
+    std::int64_t n, const double* __restrict im, const double* __restrict f, double dt, double alpha,
+    double* __restrict v, double* __restrict u) {
+  constexpr double big = std::numeric_limits<double>::max();
+  int bad = 0;
+  for (std::int64_t j = 0; j < n; ++j) {
+    const double vj = v[j] + (f[j] * im[j] - alpha * v[j]) * dt;
+    v[j] = vj;
+    const double uj = u[j] + vj * dt;
+    u[j] = uj;
+    bad |= !(std::fabs(uj) <= big);
+  }
+  return bad;
+}
+
+// Degrees of freedom per chunk of the integration (the threads' unit of work).
+constexpr std::int64_t kIntegrateChunk = 3 * 1024;
 
 // Elements per block of the element loop (the vectorised pass, then the rest one by one).
 constexpr int kElemBlock = 64;
@@ -315,6 +338,15 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
 
   inv_mass_.resize(nn);
   for (std::size_t i = 0; i < nn; ++i) inv_mass_[i] = 1.0 / m_.mass[i];
+  // Per degree of freedom for the integration's flat loop: 1/m, and 0 where a roller holds the
+  // velocity at zero (integrate()).
+  dof_imass_.resize(3 * nn);
+  for (std::size_t i = 0; i < nn; ++i)
+    for (int d = 0; d < 3; ++d) {
+      const bool fixed = (d == 0 && (m_.fix[i] & kFixX)) || (d == 1 && (m_.fix[i] & kFixY));
+      dof_imass_[3 * i + d] = fixed ? 0.0 : inv_mass_[i];
+      if (fixed) fixed_dofs_.push_back(static_cast<std::int64_t>(3 * i + d));
+    }
   f_.assign(3 * nn, 0.0);
 
   // Initial element geometry: inverse edge matrices (for the total strain that decides
@@ -338,7 +370,10 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
   // spring constants, and each node's pairs in the order of their indices (the order of the
   // gather, spring_forces).
   vs_sign_.resize(nvs);
-  vs_const_.resize(5 * nvs);
+  // The pairs' spring constants as 5 planes of the pairs (the vectorised kernel reads them with
+  // unit stride): kn, ks, T A/3, C A/3 and the separation distance of a broken pair.
+  const std::size_t npr = 3 * nvs;
+  pair_const_.resize(5 * npr);
   for (std::size_t s = 0; s < nvs; ++s) {
     const double* a0 = &m_.x0[3 * m_.vs_nodes[6 * s]];
     const double* a1 = &m_.x0[3 * m_.vs_nodes[6 * s + 2]];
@@ -348,12 +383,10 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
     const double* n0 = &m_.vs_normal[3 * s];
     vs_sign_[s] = (n[0] * n0[0] + n[1] * n0[1] + n[2] * n0[2]) >= 0 ? 1 : -1;
     const double area = m_.vs_area[s] / 3.0;
-    double* c = &vs_const_[5 * s];
-    c[0] = m_.vs_kn[s];
-    c[1] = m_.vs_ks[s];
-    c[2] = area * m_.concrete.tension;
-    c[3] = area * m_.concrete.cohesion;
-    c[4] = 0.2 * std::sqrt(m_.vs_area[s]);
+    const double c[5] = {m_.vs_kn[s], m_.vs_ks[s], area * m_.concrete.tension, area * m_.concrete.cohesion,
+                         0.2 * std::sqrt(m_.vs_area[s])};
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 5; ++j) pair_const_[j * npr + 3 * s + k] = c[j];
   }
   {
     // Node -> its node pairs, 2 p + side (side 1: b), in the order of the pairs' indices (the
@@ -696,7 +729,7 @@ void Solver::spring_forces() {
   const double* v = s_.v.data();
   const std::int32_t* vsn = m_.vs_nodes.data();
   const std::int8_t* sign = vs_sign_.data();
-  const double* vc = vs_const_.data();
+  const double* pc = pair_const_.data();
   double* pf = sp_force_.data();
   double* sfn = s_.sp_fn.data();
   double* sfs = s_.sp_fs.data();
@@ -710,7 +743,7 @@ void Solver::spring_forces() {
 #pragma omp parallel reduction(+ : w_spring, w_damp)
   {
     // Per-block buffers of the pairs' normals, relative increments, constants and forces.
-    double nrm[9 * kSpringBlock], dub[9 * kSpringBlock], kc[18 * kSpringBlock], slow[3 * kSpringBlock];
+    double nrm[9 * kSpringBlock], dub[9 * kSpringBlock], brk[3 * kSpringBlock], slow[3 * kSpringBlock];
     // Blocks dealt round-robin: the impact zone (yielding elements, broken pairs: the slow
     // path) is spread over the threads, deterministically for a given thread count.
 #pragma omp for schedule(static, 1)
@@ -727,7 +760,6 @@ void Solver::spring_forces() {
         double n[3];
         face_normal(xa[0], xa[1], xa[2], n);
         for (int i = 0; i < 3; ++i) n[i] *= sign[s];
-        const double* c = vc + 5 * s;
         for (int k = 0; k < 3; ++k) {
           const std::int64_t q = 3 * (s - s0) + k;
           const double* va = v + 3 * nd[2 * k];
@@ -736,9 +768,7 @@ void Solver::spring_forces() {
             nrm[q + i * kB] = n[i];
             dub[q + i * kB] = (vb[i] - va[i]) * dt;
           }
-          for (int i = 0; i < 4; ++i) kc[q + i * kB] = c[i];
-          kc[q + 4 * kB] = sbr[3 * s + k];  // as a double (0, 1, 2): no byte lanes in the kernel
-          kc[q + 5 * kB] = c[4];
+          brk[q] = sbr[3 * s + k];  // as a double (0, 1, 2): no byte lanes in the kernel
         }
       }
       const std::int64_t p0 = 3 * s0;
@@ -746,7 +776,7 @@ void Solver::spring_forces() {
       if (p_.scalar_kernels)
         std::fill(slow, slow + np, 1.0);
       else
-        springs_intact(np, nrm, dub, kc, tan_phi, a_damp, breakable, lost_close, sfn + p0, sfs + p0,
+        springs_intact(np, nrm, dub, pc + p0, npr, brk, tan_phi, a_damp, breakable, lost_close, sfn + p0, sfs + p0,
                        sfs + npr + p0, sfs + 2 * npr + p0, sdn + p0, sds + p0, sds + npr + p0,
                        sds + 2 * npr + p0, slow, pf + p0, pf + npf + p0, pf + 2 * npf + p0, w);
       w_spring += w[0];
@@ -759,10 +789,10 @@ void Solver::spring_forces() {
           continue;
         }
         const std::int64_t p = p0 + q;
-        const double* c = vc + 5 * (p / 3);
-        SpringConsts sc{c[0], c[1], c[2], c[3], tan_phi, beta, breakable};
+        const double* c = pc + p;  // its constants, a plane apart
+        SpringConsts sc{c[0], c[npr], c[2 * npr], c[3 * npr], tan_phi, beta, breakable};
         sc.lost = lost_close;
-        sc.lost_far = c[4];
+        sc.lost_far = c[4 * npr];
         const double nq[3] = {nrm[q], nrm[q + kB], nrm[q + 2 * kB]};
         const double dq[3] = {dub[q], dub[q + kB], dub[q + 2 * kB]};
         double fsq[3] = {sfs[p], sfs[npr + p], sfs[2 * npr + p]};
@@ -875,32 +905,17 @@ void Solver::integrate() {
   double* u = s_.u.data();
   double* v = s_.v.data();
   const double* f = f_.data();
-  const double* imass = inv_mass_.data();
-  const std::uint8_t* fix = m_.fix.data();
-  // Straight-line and branch-free per node; a non-finite displacement is caught by a flag
-  // (|u| <= max is false for inf and NaN) and located only when it occurs.
+  // A roller's degree of freedom has 1/m = 0 in dof_imass_ and starts the step at rest, so the
+  // flat loop leaves it exactly at rest: v = 0 + (f 0 - alpha 0) dt = +0, u + 0 dt = u. Only a
+  // velocity given to it from outside (an initial velocity across a symmetry plane) needs
+  // clearing, as the roller would on the step.
+  for (const std::int64_t j : fixed_dofs_) v[j] = 0.0;
   int nonfinite = 0;
+  const std::int64_t nd = 3 * nn, nchunk = (nd + kIntegrateChunk - 1) / kIntegrateChunk;
 #pragma omp parallel for schedule(static) reduction(| : nonfinite)
-  for (std::int64_t i = 0; i < nn; ++i) {
-    const double im = imass[i];
-    const std::uint8_t fx = fix[i];
-    double* vi = v + 3 * i;
-    double* ui = u + 3 * i;
-    const double* fi = f + 3 * i;
-    double v0 = vi[0] + (fi[0] * im - alpha * vi[0]) * dt;
-    double v1 = vi[1] + (fi[1] * im - alpha * vi[1]) * dt;
-    const double v2 = vi[2] + (fi[2] * im - alpha * vi[2]) * dt;
-    v0 = (fx & kFixX) ? 0.0 : v0;
-    v1 = (fx & kFixY) ? 0.0 : v1;
-    vi[0] = v0;
-    vi[1] = v1;
-    vi[2] = v2;
-    const double u0 = ui[0] + v0 * dt, u1 = ui[1] + v1 * dt, u2 = ui[2] + v2 * dt;
-    ui[0] = u0;
-    ui[1] = u1;
-    ui[2] = u2;
-    constexpr double big = std::numeric_limits<double>::max();
-    nonfinite |= !(std::fabs(u0) <= big && std::fabs(u1) <= big && std::fabs(u2) <= big);
+  for (std::int64_t c = 0; c < nchunk; ++c) {
+    const std::int64_t j0 = c * kIntegrateChunk, j1 = std::min(nd, j0 + kIntegrateChunk);
+    nonfinite |= integrate_dofs(j1 - j0, dof_imass_.data() + j0, f + j0, dt, alpha, v + j0, u + j0);
   }
   if (nonfinite) {
     std::int64_t bad = nn - 1;  // the last such node, as before

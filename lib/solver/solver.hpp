@@ -109,13 +109,15 @@ class Solver {
 
   // Set-up constants.
   std::vector<double> inv_mass_;
+  std::vector<double> dof_imass_;          ///< 3 per node: 1/m, 0 on a roller's degree of freedom
+  std::vector<std::int64_t> fixed_dofs_;   ///< the rollers' degrees of freedom (3 node + axis)
   std::vector<double> f_;             ///< 3 per node: force of this step
   std::vector<double> elem_dm0inv_;   ///< 9 per element: inverse of the initial edge matrix
   std::vector<double> elem_v0_;       ///< initial volume
   std::vector<std::int8_t> vs_sign_;  ///< orientation of the a-side face against the normal
-  /// Per-surface constants of the spring loop, 5 per surface: kn, ks, T A/3, C A/3 and the
-  /// separation distance of a broken pair (SpringConsts).
-  std::vector<double> vs_const_;
+  /// The spring constants of each node pair, as 5 planes of the pairs: kn, ks, T A/3, C A/3 and
+  /// the separation distance of a broken pair (SpringConsts).
+  std::vector<double> pair_const_;
   /// Spring forces of this step: the force on side b of each node pair (a gets -F), as 3
   /// planes of (pairs + 1): the last entry of each plane is a zero. Each pair writes only its
   /// own entries: no races.
