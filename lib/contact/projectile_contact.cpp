@@ -310,11 +310,12 @@ void ProjectileContact::setup_ogive(const OgiveDistance& body, double tip_z, std
   ref_node_ = ref_node;
   ref_z_ = ref_z;
   eps_axis_ = 0.01 * body_.a;
-  partial_.assign(4 * static_cast<std::size_t>(omp_get_max_threads()), 0.0);
+  candidates_.clear();
+  list_valid_ = false;
 }
 
 double ProjectileContact::apply_ogive(const double* x0, const double* u, const double* v, double dt,
-                                      double* f, double* fs) {
+                                      double* f, double* fs, double drift) {
   if (slaves_.empty()) return 0.0;
   // The rigid body's translation along z (quarter symmetry leaves it no other motion).
   const double w = x0[3 * ref_node_ + 2] + u[3 * ref_node_ + 2] - ref_z_;
@@ -322,78 +323,88 @@ double ProjectileContact::apply_ogive(const double* x0, const double* u, const d
   const double rmax = body_.a + p_.tolerance;
   const double vp[3] = {v[3 * ref_node_], v[3 * ref_node_ + 1], v[3 * ref_node_ + 2]};
   const double mu = p_.friction, beta = p_.beta;
-  const std::int64_t ns = static_cast<std::int64_t>(slaves_.size());
-  const int nt = omp_get_max_threads();
-  if (partial_.size() < 4 * static_cast<std::size_t>(nt)) partial_.assign(4 * static_cast<std::size_t>(nt), 0.0);
-  std::fill(partial_.begin(), partial_.end(), 0.0);
-  double friction_work = 0, damp_work = 0, max_pen = 0;
-  std::int64_t active = 0;
-#pragma omp parallel num_threads(nt) reduction(+ : friction_work, damp_work, active) reduction(max : max_pen)
-  {
-    double R[3] = {0, 0, 0}, energy = 0;
-#pragma omp for schedule(static)
-    for (std::int64_t s = 0; s < ns; ++s) {
+  // The candidates (a Verlet list): the slave nodes within the margin M of the body's bounding
+  // cylinder when the list was built. A node moves by at most `drift` (per component, summed
+  // over the steps) and the body by |w - w0|, so a node off the list stays outside the
+  // cylinder while sqrt(3) (drift - drift0) + |w - w0| < M: the list then holds every node the
+  // broad phase below can accept, and the forces are those of a test of every node every step.
+  const double M = list_margin_ * body_.a;
+  if (drift < 0 || !list_valid_ || !(std::sqrt(3.0) * (drift - list_drift_) + std::fabs(w - list_w_) < M)) {
+    candidates_.clear();
+    const double rl = rmax + M;
+    for (std::size_t s = 0; s < slaves_.size(); ++s) {
       const std::int32_t node = slaves_[s];
       const double px = x0[3 * node] + u[3 * node], py = x0[3 * node + 1] + u[3 * node + 1];
       const double pz = x0[3 * node + 2] + u[3 * node + 2];
-      hit_face_[s] = -1;
-      double* fsi = fs + 3 * s;
-      // Broad phase: the body's bounding cylinder.
-      const double r2 = px * px + py * py;
-      if (pz < tip - p_.tolerance || pz > top + p_.tolerance || r2 > rmax * rmax) {
-        fsi[0] = fsi[1] = fsi[2] = 0.0;
-        continue;
-      }
-      // The distance from the axis, rounded off within eps of it: the tip is a conical point,
-      // and the exact r = |(x, y)| makes the contact potential 1/2 k g^2 infinitely stiff
-      // across the axis (its Hessian grows as 1/r), which the explicit step cannot follow
-      // (a node on the axis gains energy). sqrt(r^2 + eps^2) - eps is smooth there, and its
-      // gradient (x, y) / sqrt(r^2 + eps^2) keeps the force the potential's gradient.
-      const double eps = eps_axis_, re = std::sqrt(r2 + eps * eps);
-      const double r = re - eps;
-      double nr, nz;
-      const double g = body_(r, pz - tip, nr, nz);
-      if (g >= 0) {
-        fsi[0] = fsi[1] = fsi[2] = 0.0;
-        continue;
-      }
-      const double ex = px / re, ey = py / re;
-      const double n[3] = {nr * ex, nr * ey, nz};
-      const double pen = -g, k = k_[s];
-      double vr[3];
-      for (int i = 0; i < 3; ++i) vr[i] = v[3 * node + i] - vp[i];
-      const double vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
-      // The contact spring is damped like every spring of the model (Eq. 18: beta k times the
-      // relative velocity); the total never pulls (a contact carries no tension).
-      const double Fd = std::max(-k * pen, -beta * k * vn);
-      const double Fn = k * pen + Fd;
-      damp_work -= Fd * vn * dt;
-      double F[3] = {Fn * n[0], Fn * n[1], Fn * n[2]};
-      if (mu > 0) {
-        // Coulomb friction: incremental tangential spring against the relative slip, capped.
-        friction_work += coulomb_friction(fsi, n, vr, vn, k, dt, mu * Fn);
-        for (int i = 0; i < 3; ++i) F[i] += fsi[i];
+      if (pz < tip - p_.tolerance - M || pz > top + p_.tolerance + M || px * px + py * py > rl * rl) {
+        hit_face_[s] = -1;  // as the broad phase would have it on every step until the next build
+        fs[3 * s] = fs[3 * s + 1] = fs[3 * s + 2] = 0.0;
       } else {
-        fsi[0] = fsi[1] = fsi[2] = 0.0;
+        candidates_.push_back(static_cast<std::int32_t>(s));
       }
-      hit_face_[s] = 0;
-      for (int i = 0; i < 3; ++i) {
-        hit_force_[3 * s + i] = F[i];
-        f[3 * node + i] += F[i];
-        R[i] += F[i];
-      }
-      energy += 0.5 * k * pen * pen;
-      max_pen = std::max(max_pen, pen);
-      ++active;
     }
-    // Per-thread partial sums, added in thread order below: the same bits at a given thread count.
-    double* pt = &partial_[4 * omp_get_thread_num()];
-    pt[0] = R[0], pt[1] = R[1], pt[2] = R[2], pt[3] = energy;
+    list_drift_ = drift;
+    list_w_ = w;
+    list_valid_ = true;
+    ++list_builds_;
   }
-  double R[3] = {0, 0, 0}, energy = 0;
-  for (int t = 0; t < nt; ++t) {
-    for (int i = 0; i < 3; ++i) R[i] += partial_[4 * t + i];
-    energy += partial_[4 * t + 3];
+  // One thread, in the slaves' order: the reaction on the body is then the same sum at any
+  // thread count (the few hundred candidates cost little).
+  double friction_work = 0, damp_work = 0, max_pen = 0, R[3] = {0, 0, 0}, energy = 0;
+  std::int64_t active = 0;
+  for (const std::int32_t s : candidates_) {
+    const std::int32_t node = slaves_[s];
+    const double px = x0[3 * node] + u[3 * node], py = x0[3 * node + 1] + u[3 * node + 1];
+    const double pz = x0[3 * node + 2] + u[3 * node + 2];
+    hit_face_[s] = -1;
+    double* fsi = fs + 3 * s;
+    // Broad phase: the body's bounding cylinder.
+    const double r2 = px * px + py * py;
+    if (pz < tip - p_.tolerance || pz > top + p_.tolerance || r2 > rmax * rmax) {
+      fsi[0] = fsi[1] = fsi[2] = 0.0;
+      continue;
+    }
+    // The distance from the axis, rounded off within eps of it: the tip is a conical point,
+    // and the exact r = |(x, y)| makes the contact potential 1/2 k g^2 infinitely stiff
+    // across the axis (its Hessian grows as 1/r), which the explicit step cannot follow
+    // (a node on the axis gains energy). sqrt(r^2 + eps^2) - eps is smooth there, and its
+    // gradient (x, y) / sqrt(r^2 + eps^2) keeps the force the potential's gradient.
+    const double eps = eps_axis_, re = std::sqrt(r2 + eps * eps);
+    const double r = re - eps;
+    double nr, nz;
+    const double g = body_(r, pz - tip, nr, nz);
+    if (g >= 0) {
+      fsi[0] = fsi[1] = fsi[2] = 0.0;
+      continue;
+    }
+    const double ex = px / re, ey = py / re;
+    const double n[3] = {nr * ex, nr * ey, nz};
+    const double pen = -g, k = k_[s];
+    double vr[3];
+    for (int i = 0; i < 3; ++i) vr[i] = v[3 * node + i] - vp[i];
+    const double vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
+    // The contact spring is damped like every spring of the model (Eq. 18: beta k times the
+    // relative velocity); the total never pulls (a contact carries no tension).
+    const double Fd = std::max(-k * pen, -beta * k * vn);
+    const double Fn = k * pen + Fd;
+    damp_work -= Fd * vn * dt;
+    double F[3] = {Fn * n[0], Fn * n[1], Fn * n[2]};
+    if (mu > 0) {
+      // Coulomb friction: incremental tangential spring against the relative slip, capped.
+      friction_work += coulomb_friction(fsi, n, vr, vn, k, dt, mu * Fn);
+      for (int i = 0; i < 3; ++i) F[i] += fsi[i];
+    } else {
+      fsi[0] = fsi[1] = fsi[2] = 0.0;
+    }
+    hit_face_[s] = 0;
+    for (int i = 0; i < 3; ++i) {
+      hit_force_[3 * s + i] = F[i];
+      f[3 * node + i] += F[i];
+      R[i] += F[i];
+    }
+    energy += 0.5 * k * pen * pen;
+    max_pen = std::max(max_pen, pen);
+    ++active;
   }
   for (int i = 0; i < 3; ++i) f[3 * ref_node_ + i] -= R[i];
   energy_ = energy;

@@ -6,7 +6,8 @@
 //
 // Broad phase: a uniform grid over the projectile's faces, rebuilt every step from the current
 // positions (the projectile is small: a few hundred faces), and a bounding-box test on every
-// concrete node: O(n) per step, no allocation after the first step.
+// concrete node: O(n) per step, no allocation after the first step. The exact ogive body of a
+// rigid projectile instead keeps a candidate list (a Verlet list) over many steps.
 #include <cstdint>
 #include <vector>
 
@@ -35,8 +36,14 @@ class ProjectileContact {
                    const std::vector<std::int32_t>& slaves, const std::vector<double>& stiffness,
                    const ContactParams& p);
   bool ogive() const { return ogive_; }
-  /// The ogive contact: positions x0 + u, velocities v; as apply() otherwise.
-  double apply_ogive(const double* x0, const double* u, const double* v, double dt, double* f, double* fs);
+  /// The ogive contact: positions x0 + u, velocities v; as apply() otherwise. drift: a bound on
+  /// how far any slave node has moved along any axis since the start (the sum over the steps of
+  /// dt max |v_i|), which lets the candidate list live over many steps; < 0: no bound (every
+  /// node is tested on every call).
+  double apply_ogive(const double* x0, const double* u, const double* v, double dt, double* f, double* fs,
+                     double drift = -1.0);
+  /// Times the ogive contact's candidate list was built.
+  std::int64_t list_builds() const { return list_builds_; }
 
   /// Adds the contact forces for current positions x (3 per node) and velocities v to f.
   /// fs: 3 per slave node, the friction force carried between steps. Returns
@@ -61,7 +68,15 @@ class ProjectileContact {
   OgiveDistance body_;
   double tip_z_ = 0, ref_z_ = 0, eps_axis_ = 0;
   std::int32_t ref_node_ = -1;
-  std::vector<double> partial_;  // 4 per thread: reaction force, energy
+  // The ogive contact's candidates (slave indices, ascending), the drift and the body's
+  // translation when they were listed, and the margin as a fraction of the body's radius
+  // (docs/model.md: numerical, any value gives the same forces; it only sets how often the
+  // list is rebuilt against how long it is).
+  std::vector<std::int32_t> candidates_;
+  bool list_valid_ = false;
+  double list_drift_ = 0, list_w_ = 0;
+  double list_margin_ = 0.4;
+  std::int64_t list_builds_ = 0;
 
   std::vector<std::int32_t> faces_, slaves_;
   std::vector<double> k_;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 
 #include "core/blend.hpp"
@@ -113,19 +114,30 @@ __attribute__((target_clones("avx2", "default"))) void springs_intact(
 /// Central differences (Eq. 17-19) on n degrees of freedom: v += (f / m - alpha v) dt, u += v dt,
 /// with im = 1 / m per degree of freedom. One flat loop the compiler vectorises (AVX2 clone, no
 /// FMA: the scalar operations in their order). Returns 1 if a displacement is not finite
-/// (|u| <= max is false for inf and NaN); the caller locates it.
+/// (|u| <= max is false for inf and NaN); the caller locates it. vmax: raised to the largest
+/// |v| (the contact's candidate list needs a bound on how far the nodes move).
 __attribute__((target_clones("avx2", "default"))) int integrate_dofs(
     std::int64_t n, const double* __restrict im, const double* __restrict f, double dt, double alpha,
-    double* __restrict v, double* __restrict u) {
+    double* __restrict v, double* __restrict u, double* __restrict vmax) {
   constexpr double big = std::numeric_limits<double>::max();
   int bad = 0;
+  // The largest |v| as the largest bit pattern of |v| (non-negative doubles order as their bits):
+  // an integer max the vectoriser takes, where a floating-point one (NaN rules) stops it.
+  std::int64_t vm = 0;
   for (std::int64_t j = 0; j < n; ++j) {
     const double vj = v[j] + (f[j] * im[j] - alpha * v[j]) * dt;
     v[j] = vj;
     const double uj = u[j] + vj * dt;
     u[j] = uj;
     bad |= !(std::fabs(uj) <= big);
+    std::int64_t b;
+    std::memcpy(&b, &vj, sizeof b);
+    b &= std::numeric_limits<std::int64_t>::max();  // |vj|
+    vm = b > vm ? b : vm;
   }
+  double a;
+  std::memcpy(&a, &vm, sizeof a);
+  *vmax = std::max(*vmax, a);  // a NaN velocity is caught by bad (its u is NaN)
   return bad;
 }
 
@@ -884,7 +896,7 @@ void Solver::symmetry_forces() {
 void Solver::contact_forces() {
   if (contact_.ogive()) {
     work_local_[kWorkFriction] +=
-        contact_.apply_ogive(m_.x0.data(), s_.u.data(), s_.v.data(), dt_, f_.data(), s_.contact_fs.data());
+        contact_.apply_ogive(m_.x0.data(), s_.u.data(), s_.v.data(), dt_, f_.data(), s_.contact_fs.data(), drift_);
     work_local_[kWorkDamp] += contact_.damping_work();
     return;
   }
@@ -911,12 +923,16 @@ void Solver::integrate() {
   // clearing, as the roller would on the step.
   for (const std::int64_t j : fixed_dofs_) v[j] = 0.0;
   int nonfinite = 0;
+  double vmax = 0;
   const std::int64_t nd = 3 * nn, nchunk = (nd + kIntegrateChunk - 1) / kIntegrateChunk;
-#pragma omp parallel for schedule(static) reduction(| : nonfinite)
+#pragma omp parallel for schedule(static) reduction(| : nonfinite) reduction(max : vmax)
   for (std::int64_t c = 0; c < nchunk; ++c) {
     const std::int64_t j0 = c * kIntegrateChunk, j1 = std::min(nd, j0 + kIntegrateChunk);
-    nonfinite |= integrate_dofs(j1 - j0, dof_imass_.data() + j0, f + j0, dt, alpha, v + j0, u + j0);
+    nonfinite |= integrate_dofs(j1 - j0, dof_imass_.data() + j0, f + j0, dt, alpha, v + j0, u + j0, &vmax);
   }
+  // No node has moved along any axis by more than this since the start (the projectile's nodes
+  // are counted before their rigid-body correction below; they are not contact candidates).
+  drift_ += vmax * dt;
   if (nonfinite) {
     std::int64_t bad = nn - 1;  // the last such node, as before
     while (bad > 0 && std::isfinite(u[3 * bad]) && std::isfinite(u[3 * bad + 1]) && std::isfinite(u[3 * bad + 2])) --bad;

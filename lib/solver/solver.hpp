@@ -111,6 +111,7 @@ class Solver {
   std::vector<double> inv_mass_;
   std::vector<double> dof_imass_;          ///< 3 per node: 1/m, 0 on a roller's degree of freedom
   std::vector<std::int64_t> fixed_dofs_;   ///< the rollers' degrees of freedom (3 node + axis)
+  double drift_ = 0;                       ///< sum over the steps of dt max |v_i|: a bound on any node's travel
   std::vector<double> f_;             ///< 3 per node: force of this step
   std::vector<double> elem_dm0inv_;   ///< 9 per element: inverse of the initial edge matrix
   std::vector<double> elem_v0_;       ///< initial volume
