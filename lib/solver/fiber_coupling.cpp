@@ -60,7 +60,6 @@ void FiberCoupling::setup(const Model& m, double beta) {
 
   u_.assign(3 * nf_, 0.0);
   v_.assign(3 * nf_, 0.0);
-  ff_.assign(3 * nf_, 0.0);
   bf_.assign(3 * nf_, 0.0);
   inv_mass_.resize(nf_);
   const fiber::BondState b0 = fiber::initial_bond_state(fm.material);
@@ -120,7 +119,7 @@ void FiberCoupling::setup(const Model& m, double beta) {
   const std::size_t bn = static_cast<std::size_t>(block_fibres_) * npf_;
   node_pos_.resize(bn);
   for (std::size_t p = 0; p < bn; ++p) node_pos_[p] = static_cast<std::int64_t>(p % npf_);
-  scratch_stride_ = 11 * bn + 8;
+  scratch_stride_ = 14 * bn + 8;
   scratch_flags_stride_ = 3 * bn + 8;
   scratch_.clear();
   scratch_flags_.clear();
@@ -183,7 +182,11 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
   }
   const std::size_t nf = nf_;
   double work = 0;
-#pragma omp parallel reduction(+ : work)
+  std::int64_t nbad = 0;
+  double* uu = u_.data();
+  double* vv = v_.data();
+  const double* im = inv_mass_.data();
+#pragma omp parallel reduction(+ : work, nbad)
   {
     // This thread's fibres as schedule(static) deals them (cnt = nfib / nt each, one more for
     // the first nfib % nt threads): the same fibres, so the same partial work sums, in the same
@@ -198,13 +201,14 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
     const std::size_t kend = static_cast<std::size_t>(fhi) * npf;
     const std::size_t bn = static_cast<std::size_t>(block_fibres_) * npf;  // nodes per block
     // Per block: bond work, due (3 planes of nk), sigma sum per node; per node pair: rod work,
-    // force on the first node (3 planes of np), axial force; flags.
+    // force on the first node (3 planes of np), axial force; per node, its total force; flags.
     double* wb = scratch_.data() + static_cast<std::size_t>(t) * scratch_stride_;
     double* due = wb + bn;
     double* sigsum = due + 3 * bn;
     double* wr = sigsum + bn;
     double* fa = wr + bn;
     double* segn = fa + 3 * bn;
+    double* ffb = segn + bn;  // 3 per node of the block: its total force
     std::int64_t* skip = scratch_flags_.data() + static_cast<std::size_t>(t) * scratch_flags_stride_;
     std::int64_t* pulled = skip + bn;
     std::int64_t* broken = pulled + bn;
@@ -229,7 +233,6 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
             __builtin_prefetch(&u_[3 * kq + 8 * l], 0, 2);
             __builtin_prefetch(&v_[3 * kq + 8 * l], 0, 2);
             __builtin_prefetch(&axis[3 * kq + 8 * l], 0, 2);
-            __builtin_prefetch(&ff_[3 * kq + 8 * l], 1, 2);
           }
           for (int l = 0; l < 4; ++l) __builtin_prefetch(&wt[4 * kq + 8 * l], 0, 2);
           for (int l = 0; l < 3; ++l) __builtin_prefetch(&bf_[3 * kq + 8 * l], 1, 2);
@@ -281,7 +284,11 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
                         broken, segn, fa, wr);
       // The nodes' total forces; then per fibre, in the order of the scalar loop, the work
       // (bonds, then rods), and the scalar rest: releases, the flags, the segments' forces.
-      fiber::node_forces_block(nk, node_pos_.data(), nseg, bf_.data() + 3 * k0, fa, np, ff_.data() + 3 * k0);
+      fiber::node_forces_block(nk, node_pos_.data(), nseg, bf_.data() + 3 * k0, fa, np, ffb);
+      // The block's fibre nodes advance now (Eq. 17-19), while their forces, u and v are in the
+      // cache: a block holds whole fibres, so no other block reads them this step, and nothing
+      // after forces() in the step reads the fibres' u or v.
+      nbad += integrate_nodes(k0, nk, ffb, dt, uu, vv, im);
       for (std::int64_t fl = 0; fl < fe - fb; ++fl) {
         const std::size_t p0 = static_cast<std::size_t>(fl) * npf;
         for (int j = 0; j < npf; ++j) {
@@ -305,6 +312,13 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
         }
       }
     }
+  }
+  if (nbad > 0) {
+    std::int64_t bad = static_cast<std::int64_t>(nf_) - 1;
+    while (bad > 0 && std::isfinite(uu[3 * bad]) && std::isfinite(uu[3 * bad + 1]) && std::isfinite(uu[3 * bad + 2]))
+      --bad;
+    throw UnstableError("fibre node " + std::to_string(bad) + " (fibre " + std::to_string(bad / npf_) +
+                        ") has a non-finite displacement (the step is too large for the fibres)");
   }
   // Reactions -w_i F on the insertion elements' nodes, gathered per element in its items' order
   // (deterministic; no two threads write one block node). The items' forces are a random access
@@ -338,20 +352,16 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
   return work;
 }
 
-void FiberCoupling::integrate(double dt) {
-  const std::int64_t nf = static_cast<std::int64_t>(nf_);
-  double* uu = u_.data();
-  double* vv = v_.data();
-  const double* ff = ff_.data();
-  const double* im = inv_mass_.data();
+std::int64_t FiberCoupling::integrate_nodes(std::size_t k0, int nk, const double* ff, double dt, double* uu,
+                                            double* vv, const double* im) const {
   std::int64_t nbad = 0;
   if (driven_.empty()) {
     // The usual case, straight-line (vectorised): v += f / m dt, u += v dt (Eq. 17-19).
-#pragma omp parallel for schedule(static) reduction(+ : nbad)
-    for (std::int64_t k = 0; k < nf; ++k) {
+    for (int p = 0; p < nk; ++p) {
+      const std::size_t k = k0 + p;
       const double mk = im[k];
-      const double v0 = vv[3 * k] + ff[3 * k] * mk * dt, v1 = vv[3 * k + 1] + ff[3 * k + 1] * mk * dt,
-                   v2 = vv[3 * k + 2] + ff[3 * k + 2] * mk * dt;
+      const double v0 = vv[3 * k] + ff[3 * p] * mk * dt, v1 = vv[3 * k + 1] + ff[3 * p + 1] * mk * dt,
+                   v2 = vv[3 * k + 2] + ff[3 * p + 2] * mk * dt;
       const double u0 = uu[3 * k] + v0 * dt, u1 = uu[3 * k + 1] + v1 * dt, u2 = uu[3 * k + 2] + v2 * dt;
       vv[3 * k] = v0;
       vv[3 * k + 1] = v1;
@@ -363,25 +373,19 @@ void FiberCoupling::integrate(double dt) {
       nbad += !((std::fabs(u0) <= DBL_MAX) & (std::fabs(u1) <= DBL_MAX) & (std::fabs(u2) <= DBL_MAX));
     }
   } else {
-#pragma omp parallel for schedule(static) reduction(+ : nbad)
-    for (std::int64_t k = 0; k < nf; ++k) {
+    for (int p = 0; p < nk; ++p) {
+      const std::size_t k = k0 + p;
       const double mk = im[k];
       const bool drv = driven_[k] != 0;
       for (int d = 0; d < 3; ++d) {
-        const double vi = drv ? drive_v_[3 * k + d] : vv[3 * k + d] + ff[3 * k + d] * mk * dt;
+        const double vi = drv ? drive_v_[3 * k + d] : vv[3 * k + d] + ff[3 * p + d] * mk * dt;
         vv[3 * k + d] = vi;
         uu[3 * k + d] += vi * dt;
       }
       nbad += !(std::isfinite(uu[3 * k]) && std::isfinite(uu[3 * k + 1]) && std::isfinite(uu[3 * k + 2]));
     }
   }
-  if (nbad > 0) {
-    std::int64_t bad = nf - 1;
-    while (bad > 0 && std::isfinite(uu[3 * bad]) && std::isfinite(uu[3 * bad + 1]) && std::isfinite(uu[3 * bad + 2]))
-      --bad;
-    throw UnstableError("fibre node " + std::to_string(bad) + " (fibre " + std::to_string(bad / npf_) +
-                        ") has a non-finite displacement (the step is too large for the fibres)");
-  }
+  return nbad;
 }
 
 fiber::BondState FiberCoupling::bond(std::size_t k) const {

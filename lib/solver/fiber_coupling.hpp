@@ -41,16 +41,15 @@ class FiberCoupling {
   void add_block_stiffness(double* ksum) const;
   /// Computes the coupling and rod forces for this step from the block nodes' displacement u and
   /// velocity v (3 per block node), the element stresses sig (6 per element), and adds the
-  /// reactions to the block-node forces f. Returns the work done on the fibre springs this step.
+  /// reactions to the block-node forces f, and advances the fibre nodes with the forces of this
+  /// step (Eq. 17-19; block by block, while they are in the cache). Returns the work done on the
+  /// fibre springs this step. UnstableError if a fibre node's displacement is no longer finite.
   /// alive (1 per element, may be null: all alive): a fibre node whose insertion element is
   /// eroded is released, for good: the concrete that held it is gone, so its insertion springs
   /// drop their force (their stored energy counts as dissipated) and carry nothing from then on;
   /// the node stays joined to its fibre by the rods.
   double forces(const double* u, const double* v, const double* sig, const std::uint8_t* alive,
                 double dt, double* f);
-  /// Advances the fibre nodes (Eq. 17-19) with the forces of this step. UnstableError if a fibre
-  /// node's displacement is no longer finite.
-  void integrate(double dt);
   /// Kinetic and stored energy of the fibres, J.
   double kinetic_energy() const;
   double stored_energy() const;
@@ -85,7 +84,6 @@ class FiberCoupling {
   int npf_ = 0;  // nodes per fibre
   double beta_ = 0, omega_max_ = 0;
   std::vector<double> u_, v_;         // 3 per fibre node
-  std::vector<double> ff_;            // 3 per fibre node: force of this step
   std::vector<double> bf_;            // 3 per fibre node: spring force on the node this step
   std::vector<double> inv_mass_;
   // Bond state (fiber::BondState) as structure of arrays for the block kernel: F_n, F_s (3 planes
@@ -112,6 +110,10 @@ class FiberCoupling {
   double rod_ea_ = 0, rod_break_ = 0;
   /// E A_f / l of segment s, as rod_params computes it (setup checks that it is the same).
   double rod_stiffness(std::size_t s) const { return rod_ea_ / fm_->seg_length[s]; }
+  /// Central differences on the nk fibre nodes from k0 with their forces ff (3 per node, from
+  /// ff[0]); returns how many have a non-finite displacement.
+  std::int64_t integrate_nodes(std::size_t k0, int nk, const double* ff, double dt, double* uu, double* vv,
+                               const double* im) const;
   std::size_t scratch_stride_ = 0, scratch_flags_stride_ = 0;
   std::vector<double> scratch_;
   std::vector<std::int64_t> scratch_flags_;

@@ -596,7 +596,7 @@ void Solver::step() {
   contact_forces();
   auto t4 = clock::now();
   integrate();
-  if (fibers_.active()) fibers_.integrate(dt_);
+  // (The fibre nodes advanced in fibres_.forces().)
   auto t5 = clock::now();
   phase_s_[kPhaseElements] += std::chrono::duration<double>(t1 - t0).count();
   phase_s_[kPhaseSprings] += std::chrono::duration<double>(t2 - t1).count();

@@ -1,1 +1,2 @@
-cdem_test(test_contact_surface test_ogive_distance.cpp test_rigid_ogive.cpp)
+cdem_test(test_contact_surface test_ogive_distance.cpp test_rigid_ogive.cpp
+           test_candidate_list.cpp)

@@ -158,8 +158,7 @@ TEST(FiberSolver, ErodedInsertionElementReleasesItsFibreNode) {
   fc.drive(2, vel);
   for (int k = 0; k < 20; ++k) {  // 0.2 um of slip: elastic, far below C / k_n = 0.5 mm
     std::fill(f.begin(), f.end(), 0.0);
-    fc.forces(u.data(), v.data(), sig.data(), alive.data(), dt, f.data());
-    fc.integrate(dt);
+    fc.forces(u.data(), v.data(), sig.data(), alive.data(), dt, f.data());  // and advances the fibre nodes
   }
   ASSERT_GT(std::abs(fc.bond(0).fn), 0.0);
   ASSERT_EQ(fc.released(), 0);
