@@ -3,8 +3,8 @@
 // counts asked for; and the memory per element of the model and of the solver.
 //
 // Each measurement builds a fresh Solver, runs --warmup steps untimed, then times --steps steps;
-// of --repeat such runs the fastest (the machine may be shared: the best run is the one least
-// disturbed) is reported. "output" is what cdem-run's loop adds per step: a history row every
+// of --repeat such runs per thread count the fastest (the machine may be shared: the best run is
+// the one least disturbed) is reported, the thread counts taking turns round by round. "output" is what cdem-run's loop adds per step: a history row every
 // history-every steps and a displacement frame every frame-interval (the same calls as run.cpp's
 // recorder, without the file writes at the end).
 #include <malloc.h>
@@ -115,25 +115,32 @@ int main(int argc, char** argv) {
                 m.num_elems(), m.num_nodes(), 3 * m.num_vs(), m.fibers.num_nodes());
     std::printf("memory_bytes_per_element model=%.0f solver=%.0f total=%.0f\n", heap_model / ne,
                 heap_solver / ne, (heap_model + heap_solver) / ne);
-    std::stringstream ss(threads_list);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-      const int th = std::stoi(item);
-      omp_set_num_threads(th);
-      Timing best;
-      best.total = 1e300;
-      for (int r = 0; r < repeat; ++r) {
+    std::vector<int> threads;
+    {
+      std::stringstream ss(threads_list);
+      std::string item;
+      while (std::getline(ss, item, ',')) threads.push_back(std::stoi(item));
+    }
+    // The rounds interleave the thread counts (1, 2, 1, 2, ...): the host's speed drifts over
+    // minutes, and a speed-up from runs minutes apart would measure the drift.
+    std::vector<Timing> best(threads.size());
+    for (Timing& b : best) b.total = 1e300;
+    for (int r = 0; r < repeat; ++r)
+      for (std::size_t i = 0; i < threads.size(); ++i) {
+        omp_set_num_threads(threads[i]);
         Timing t = time_run(m, p, warmup, steps);
-        if (t.total < best.total) best = t;
+        if (t.total < best[i].total) best[i] = t;
       }
-      const double es = ne * steps;
-      std::printf("threads=%d steps=%d warmup=%d repeat=%d grind_ns=%.1f", th, steps, warmup, repeat,
-                  1e9 * best.total / es);
+    const double es = ne * steps;
+    for (std::size_t i = 0; i < threads.size(); ++i) {
+      const Timing& b = best[i];
+      std::printf("threads=%d steps=%d warmup=%d repeat=%d grind_ns=%.1f", threads[i], steps, warmup, repeat,
+                  1e9 * b.total / es);
       for (int ph = 0; ph < cdem::Solver::kPhaseCount; ++ph)
-        std::printf(" %s=%.1f", cdem::Solver::phase_name(ph), 1e9 * best.phase[ph] / es);
-      std::printf(" output=%.1f", 1e9 * best.output / es);
+        std::printf(" %s=%.1f", cdem::Solver::phase_name(ph), 1e9 * b.phase[ph] / es);
+      std::printf(" output=%.1f", 1e9 * b.output / es);
       if (nf > 0)
-        std::printf(" fibre_ns_per_node=%.1f", 1e9 * best.phase[cdem::Solver::kPhaseFibers] / (nf * steps));
+        std::printf(" fibre_ns_per_node=%.1f", 1e9 * b.phase[cdem::Solver::kPhaseFibers] / (nf * steps));
       std::printf("\n");
       std::fflush(stdout);
     }

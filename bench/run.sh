@@ -4,13 +4,13 @@
 # and 0.9 M tets; writes results/bench.md.
 #   bash bench/run.sh [BUILD]      BUILD: the build directory (default $BUILD or "build")
 # Environment: BENCH_OUT (work files, default out/bench), BENCH_REPEAT (runs per measurement, the
-# fastest is kept: default 3), BENCH_STEPS (timed steps on the paper's mesh, default 1000),
+# fastest is kept: default 5), BENCH_STEPS (timed steps on the paper's mesh, default 1000),
 # BENCH_SWEEP=0 to skip the sweep.  Models are made once and reused (delete BENCH_OUT to redo).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${1:-${BUILD:-build}}
 OUT=${BENCH_OUT:-out/bench}
-REPEAT=${BENCH_REPEAT:-3}
+REPEAT=${BENCH_REPEAT:-5}
 STEPS=${BENCH_STEPS:-1000}
 SWEEP=${BENCH_SWEEP:-1}
 MD=results/bench.md
@@ -75,7 +75,8 @@ fi
   echo "Machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores available,"
   echo "$(free -g | awk '/Mem:/{print $2}') GB RAM; $(c++ --version | head -1); $(date -u +%Y-%m-%d)."
   echo "Each figure is the fastest of $REPEAT runs (the machine may be shared: the fastest run"
-  echo "is the least disturbed one). ns per element-step: wall time of a phase / (steps x tets);"
+  echo "is the least disturbed one); the 1- and 2-thread runs take turns, so a speed-up compares"
+  echo "runs of the same minutes. ns per element-step: wall time of a phase / (steps x tets);"
   echo "the step starts from the model's initial state (impact at step 0), warm-up steps untimed."
   echo "\"output\" is the history rows and frames cdem-run's loop records (no file writes)."
   echo "Load average (1, 5, 15 min) before the runs: $LOAD0; after: $(cut -d' ' -f1-3 /proc/loadavg)"
