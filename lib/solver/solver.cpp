@@ -45,7 +45,8 @@ constexpr int kB = 3 * kSpringBlock;  // node pairs per block: the stride of the
 /// take 32 pairs at once and spill).
 __attribute__((target_clones("avx2", "default"))) void springs_intact(
     int np, const double* __restrict nrm, const double* __restrict du, const double* __restrict kc,
-    std::int64_t kcs, const double* __restrict brk, double tan_phi, double a_damp, bool breakable, double lost, double* __restrict fn_, double* __restrict fsx,
+    std::int64_t kcs, const double* __restrict brk, double tan_phi, double a_damp, bool breakable, double lost,
+    double* __restrict fn_, double* __restrict fsx,
     double* __restrict fsy, double* __restrict fsz, double* __restrict dn_, double* __restrict dsx,
     double* __restrict dsy, double* __restrict dsz, double* __restrict slow, double* __restrict fox, double* __restrict foy,
     double* __restrict foz, double* __restrict w) {
