@@ -26,6 +26,7 @@ std::string at(const SolverState& s) {
 // Surfaces per block of the spring loop: the block's buffers (about 40 kB) stay in L1/L2.
 constexpr int kSpringBlock = 128;
 constexpr int kB = 3 * kSpringBlock;  // node pairs per block: the stride of the buffers' planes
+constexpr int kGatherAhead = 16;      // faces between a prefetch of the b side and its use
 
 /// The semi-spring kernel (semi_spring_step) on a block of np node pairs for the usual cases:
 /// an intact pair that neither breaks nor slips this step, and a broken pair that is open (or
@@ -767,6 +768,14 @@ void Solver::spring_forces() {
       // springs hold) and each pair's relative displacement increment.
       for (std::int64_t s = s0; s < s1; ++s) {
         const std::int32_t* nd = vsn + 6 * s;
+        if (s + kGatherAhead < nvs) {
+          // The b side is a neighbour block, near but not next in memory: on a mesh that does
+          // not fit the cache, ask for its velocities a few faces ahead.
+          const std::int32_t* na = vsn + 6 * (s + kGatherAhead);
+          __builtin_prefetch(v + 3 * na[1]);
+          __builtin_prefetch(v + 3 * na[3]);
+          __builtin_prefetch(v + 3 * na[5]);
+        }
         double xa[3][3];
         for (int k = 0; k < 3; ++k)
           for (int i = 0; i < 3; ++i) xa[k][i] = x0[3 * nd[2 * k] + i] + u[3 * nd[2 * k] + i];
