@@ -328,7 +328,7 @@ double ProjectileContact::apply_ogive(const double* x0, const double* u, const d
   // over the steps) and the body by |w - w0|, so a node off the list stays outside the
   // cylinder while sqrt(3) (drift - drift0) + |w - w0| < M: the list then holds every node the
   // broad phase below can accept, and the forces are those of a test of every node every step.
-  const double M = list_margin_ * body_.a;
+  const double M = kListMargin * body_.a;
   if (drift < 0 || !list_valid_ || !(std::sqrt(3.0) * (drift - list_drift_) + std::fabs(w - list_w_) < M)) {
     candidates_.clear();
     const double rl = rmax + M;

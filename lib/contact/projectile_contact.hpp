@@ -75,7 +75,7 @@ class ProjectileContact {
   std::vector<std::int32_t> candidates_;
   bool list_valid_ = false;
   double list_drift_ = 0, list_w_ = 0;
-  double list_margin_ = 0.4;
+  static constexpr double kListMargin = 0.4;
   std::int64_t list_builds_ = 0;
 
   std::vector<std::int32_t> faces_, slaves_;

@@ -183,9 +183,6 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
   const std::size_t nf = nf_;
   double work = 0;
   std::int64_t nbad = 0;
-  double* uu = u_.data();
-  double* vv = v_.data();
-  const double* im = inv_mass_.data();
 #pragma omp parallel reduction(+ : work, nbad)
   {
     // This thread's fibres as schedule(static) deals them (cnt = nfib / nt each, one more for
@@ -288,7 +285,7 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
       // The block's fibre nodes advance now (Eq. 17-19), while their forces, u and v are in the
       // cache: a block holds whole fibres, so no other block reads them this step, and nothing
       // after forces() in the step reads the fibres' u or v.
-      nbad += integrate_nodes(k0, nk, ffb, dt, uu, vv, im);
+      nbad += integrate_nodes(k0, nk, ffb, dt);
       for (std::int64_t fl = 0; fl < fe - fb; ++fl) {
         const std::size_t p0 = static_cast<std::size_t>(fl) * npf;
         for (int j = 0; j < npf; ++j) {
@@ -314,6 +311,7 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
     }
   }
   if (nbad > 0) {
+    const double* uu = u_.data();
     std::int64_t bad = static_cast<std::int64_t>(nf_) - 1;
     while (bad > 0 && std::isfinite(uu[3 * bad]) && std::isfinite(uu[3 * bad + 1]) && std::isfinite(uu[3 * bad + 2]))
       --bad;
@@ -352,8 +350,10 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
   return work;
 }
 
-std::int64_t FiberCoupling::integrate_nodes(std::size_t k0, int nk, const double* ff, double dt, double* uu,
-                                            double* vv, const double* im) const {
+std::int64_t FiberCoupling::integrate_nodes(std::size_t k0, int nk, const double* ff, double dt) {
+  double* uu = u_.data();
+  double* vv = v_.data();
+  const double* im = inv_mass_.data();
   std::int64_t nbad = 0;
   if (driven_.empty()) {
     // The usual case, straight-line (vectorised): v += f / m dt, u += v dt (Eq. 17-19).

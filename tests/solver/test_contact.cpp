@@ -7,14 +7,12 @@
 
 #include "model/model.hpp"
 #include "solver/solver.hpp"
+#include "table1.hpp"
 #include "structured_mesh.hpp"
 
 using namespace cdem;
-
-namespace {
-const MaterialParams kConcrete{2500, 33.1e9, 0.2, 12.1e6, 1.0e6, 40, 10};
-const MaterialParams kSteel{7850, 196e9, 0.3, 0, 0, 0, 0};
-}  // namespace
+using test::kConcrete;
+using test::kSteel;
 
 TEST(Contact, ImpactStaysWithinSearchTolerance) {
   TetMesh mesh = test::box_mesh(4, 4, 4, {0, 0, -0.02}, {0.02, 0.02, 0}, Part::Target);

@@ -9,13 +9,14 @@
 
 #include "model/model.hpp"
 #include "solver/solver.hpp"
+#include "table1.hpp"
 #include "structured_mesh.hpp"
 
 using namespace cdem;
+using test::kConcrete;
+using test::kSteel;
 
 namespace {
-const MaterialParams kConcrete{2500, 33.1e9, 0.2, 12.1e6, 1.0e6, 40, 10};
-const MaterialParams kSteel{7850, 196e9, 0.3, 0, 0, 0, 0};
 
 template <class T>
 std::int64_t count_if_eq(const std::vector<T>& a, T v) {
