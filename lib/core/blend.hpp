@@ -26,4 +26,21 @@ double blend(bool c, double a, double b) {
   return d;
 }
 
+/// keep ? x : -x by flipping the sign bit: the same bits, with no branch. Why: in the spring
+/// forces' gather per node, side a or b of each pair is as good as random, and GCC 12 compiles
+/// the conditional operator there to a branch the CPU mispredicts about half the time.
+#if defined(__GNUC__)
+inline __attribute__((always_inline))
+#else
+inline
+#endif
+double negate_unless(bool keep, double x) {
+  std::uint64_t ux;
+  std::memcpy(&ux, &x, sizeof ux);
+  ux ^= static_cast<std::uint64_t>(!keep) << 63;
+  double d;
+  std::memcpy(&d, &ux, sizeof d);
+  return d;
+}
+
 }  // namespace cdem
