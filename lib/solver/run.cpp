@@ -60,8 +60,20 @@ void record_frame(const Solver& s, Recorder& r) {
   r.frames.push_back(s.state().u);
 }
 
-// The solver keeps the pairs' state in blocks of planes (pair_blocks.hpp); files hold fn and dn
-// as per-pair vectors and fs and ds as the (pairs, 3) tables they have always been.
+// The solver keeps sp_fs and sp_ds as 3 planes (x of every pair, then y, z); files hold them as
+// the (pairs, 3) tables they have always been. to_rows: planes -> rows, else rows -> planes.
+std::vector<double> transpose3(const std::vector<double>& a, bool to_rows) {
+  const std::size_t n = a.size() / 3;
+  std::vector<double> r(a.size());
+  for (std::size_t p = 0; p < n; ++p)
+    for (int i = 0; i < 3; ++i) {
+      if (to_rows)
+        r[3 * p + i] = a[i * n + p];
+      else
+        r[i * n + p] = a[3 * p + i];
+    }
+  return r;
+}
 
 void write_state(h5::File& f, const std::string& g, const SolverState& st) {
   f.write(g + "/u", st.u, 3);
@@ -69,11 +81,10 @@ void write_state(h5::File& f, const std::string& g, const SolverState& st) {
   f.write(g + "/sig", st.sig, 6);
   f.write(g + "/mc", st.mc, 4);
   f.write(g + "/alive", st.alive);
-  const std::size_t np = st.num_pairs();
-  f.write(g + "/sp_fn", pair_plane(st.sp, np, st.sp_stride(), kPairFn));
-  f.write(g + "/sp_fs", pair_rows3(st.sp, np, st.sp_stride(), kPairFsX), 3);
-  f.write(g + "/sp_dn", pair_plane(st.sp, np, st.sp_stride(), kPairDn));
-  f.write(g + "/sp_ds", pair_rows3(st.sp, np, st.sp_stride(), kPairDsX), 3);
+  f.write(g + "/sp_fn", st.sp_fn);
+  f.write(g + "/sp_fs", transpose3(st.sp_fs, true), 3);
+  f.write(g + "/sp_dn", st.sp_dn);
+  f.write(g + "/sp_ds", transpose3(st.sp_ds, true), 3);
   f.write(g + "/sp_broken", st.sp_broken);
   f.write(g + "/sym_fn", st.sym_fn);
   f.write(g + "/sym_dn", st.sym_dn);
@@ -97,17 +108,13 @@ void read_state(const h5::File& f, const std::string& g, SolverState& st) {
   read_same(f, g + "/sig", st.sig);
   read_same(f, g + "/mc", st.mc);
   read_same(f, g + "/alive", st.alive);
+  read_same(f, g + "/sp_fn", st.sp_fn);
+  read_same(f, g + "/sp_fs", st.sp_fs);
+  read_same(f, g + "/sp_dn", st.sp_dn);
+  read_same(f, g + "/sp_ds", st.sp_ds);
+  st.sp_fs = transpose3(st.sp_fs, false);
+  st.sp_ds = transpose3(st.sp_ds, false);
   read_same(f, g + "/sp_broken", st.sp_broken);
-  const std::size_t np = st.num_pairs();
-  const struct {
-    const char* name;
-    int width, plane;
-  } planes[] = {{"/sp_fn", 1, kPairFn}, {"/sp_fs", 3, kPairFsX}, {"/sp_dn", 1, kPairDn}, {"/sp_ds", 3, kPairDsX}};
-  for (const auto& q : planes) {
-    std::vector<double> r(q.width * np);
-    read_same(f, g + q.name, r);
-    set_pair_planes(st.sp, r, q.width, st.sp_stride(), q.plane);
-  }
   read_same(f, g + "/sym_fn", st.sym_fn);
   read_same(f, g + "/sym_dn", st.sym_dn);
   read_same(f, g + "/sym_broken", st.sym_broken);
@@ -169,14 +176,13 @@ void write_run(const std::string& path, const Model& model, const Solver& s, con
   write_recorder(f, r, true);
   const SolverState& st = s.state();
   // Final interface state for the crack analysis (Sec. 3.2, Eq. 21).
-  const std::size_t n = st.num_pairs();
-  std::vector<double> ds_mag(n);
+  std::vector<double> ds_mag(st.sp_dn.size());
+  const std::size_t n = ds_mag.size();  // sp_ds: 3 planes of n
   for (std::size_t p2 = 0; p2 < n; ++p2) {
-    const double d[3] = {st.sp_at(p2, kPairDsX), st.sp_at(p2, kPairDsY), st.sp_at(p2, kPairDsZ)};
+    const double d[3] = {st.sp_ds[p2], st.sp_ds[n + p2], st.sp_ds[2 * n + p2]};
     ds_mag[p2] = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
   }
-  const std::vector<double> dn = pair_plane(st.sp, n, st.sp_stride(), kPairDn);
-  f.write("/final/spring_dn", dn.data(), model.num_vs(), 3);
+  f.write("/final/spring_dn", st.sp_dn.data(), model.num_vs(), 3);
   f.write("/final/spring_ds", ds_mag.data(), model.num_vs(), 3);
   f.write("/final/spring_broken", st.sp_broken.data(), model.num_vs(), 3);
   f.write("/final/node_u", st.u, 3);

@@ -23,43 +23,43 @@ std::string at(const SolverState& s) {
   return buf;
 }
 
-// Surfaces per block of the spring loop (kSpringBlock, pair_blocks.hpp): the block's buffers
-// (about 40 kB) stay in L1/L2.
-constexpr int kB = kPairBlock;  // node pairs per block: the stride of every plane the loop reads
+// Surfaces per block of the spring loop: the block's buffers (about 40 kB) stay in L1/L2.
+constexpr int kSpringBlock = 128;
+constexpr int kB = 3 * kSpringBlock;  // node pairs per block: the stride of the buffers' planes
 constexpr int kGatherAhead = 16;      // faces between a prefetch of the b side and its use
 
-/// The semi-spring kernel (semi_spring_step) on one row of a block: node k of nf surfaces, for
-/// the usual cases: an intact pair that neither breaks nor slips this step, and a broken pair
-/// that is open (or separated for good) and so carries nothing. Straight-line code the compiler
-/// vectorises across the surfaces (no FMA, so every lane does the scalar kernel's operations in
-/// its order and the results are bit-identical to it). Any other pair (breaking, slipping, or a
-/// closed crack in contact) is flagged in slow[] (1.0) with its state left untouched, for
-/// semi_spring_step itself; an open pair that must now be separated for good is flagged 2.0
-/// (the caller sets its broken flag). Per surface (what its three pairs share): nrm, the unit
-/// normal, 3 planes kSpringBlock apart; kc, the constants (SurfaceConst: kn, ks, T A, C A and
-/// the separation distance lost_far), 5 planes kcs apart. Per pair of the row, from its first
-/// slot: du, the relative displacement increment (3 planes kB apart); brk, the broken flag
-/// (0, 1, 2) as a double; fn, fs (x, y, z), dn, ds (x, y, z), the state (SolverState::sp); fo
-/// (x, y, z), the force on b, out (only for pairs not flagged 1); wsb, wdb, each pair's spring
-/// and damping work, out. lost: the closing beyond which a broken pair separates (SpringConsts).
-/// Every array is doubles read with unit stride and every select is a blend (core/blend.hpp):
-/// the loop vectorises 4 wide with AVX2 (a byte array in it would make GCC take 32 lanes at
-/// once and spill).
-inline __attribute__((always_inline)) void springs_intact_row(
-    int nf, const double* __restrict nrm, const double* __restrict du, const double* __restrict kc,
+/// The semi-spring kernel (semi_spring_step) on a block of np node pairs for the usual cases:
+/// an intact pair that neither breaks nor slips this step, and a broken pair that is open (or
+/// separated for good) and so carries nothing. Straight-line code the compiler vectorises
+/// across pairs (an AVX2 clone where the CPU has it; no FMA, so every lane does the scalar
+/// kernel's operations in its order and the results are bit-identical to it). Any other pair
+/// (breaking, slipping, or a closed crack in contact) is flagged in slow[] (1.0) with its state
+/// left untouched, for semi_spring_step itself; an open pair that must now be separated for
+/// good is flagged 2.0 (the caller sets its broken flag). nrm, du: 3 planes of kB (x, y, z of
+/// each pair); kc: the pairs' constants (Solver::pair_const_ from the block's first pair), 5
+/// planes kcs apart, kn, ks, T A, C A and the separation distance lost_far; brk: the broken
+/// flag (0, 1, 2) as a double; lost: the closing beyond which a broken pair separates (SpringConsts);
+/// fn, fs (x, y, z planes), dn, ds (x, y, z): the pairs' state (SolverState); fo (x, y, z): the
+/// force on b, out (only for pairs not flagged 1); w: the spring and damping work of the pairs
+/// done here, added. Every array is doubles read with unit stride and every select is a blend
+/// (core/blend.hpp): the loop vectorises 4 wide with AVX2 (a byte array in it would make GCC
+/// take 32 pairs at once and spill).
+__attribute__((target_clones("avx2", "default"))) void springs_intact(
+    int np, const double* __restrict nrm, const double* __restrict du, const double* __restrict kc,
     std::int64_t kcs, const double* __restrict brk, double tan_phi, double a_damp, bool breakable, double lost,
-    double* __restrict fn_, double* __restrict fsx, double* __restrict fsy, double* __restrict fsz,
-    double* __restrict dn_, double* __restrict dsx, double* __restrict dsy, double* __restrict dsz,
-    double* __restrict slow, double* __restrict fox, double* __restrict foy, double* __restrict foz,
-    double* __restrict wsb, double* __restrict wdb) {
+    double* __restrict fn_, double* __restrict fsx,
+    double* __restrict fsy, double* __restrict fsz, double* __restrict dn_, double* __restrict dsx,
+    double* __restrict dsy, double* __restrict dsz, double* __restrict slow, double* __restrict fox, double* __restrict foy,
+    double* __restrict foz, double* __restrict w) {
   // No `omp simd`: GCC sizes an omp simd loop for the translation unit's default ISA (2 doubles),
-  // not for the AVX2 clone.
-  for (int p = 0; p < nf; ++p) {
-    const double n0 = nrm[p], n1 = nrm[p + kSpringBlock], n2 = nrm[p + 2 * kSpringBlock];
+  // not for the AVX2 clone. The work terms go into per-pair buffers and are summed afterwards in
+  // the pairs' order, as the scalar kernel would (a vector reduction would reorder the sum).
+  double wsb[kB], wdb[kB];
+  for (int p = 0; p < np; ++p) {
+    const double n0 = nrm[p], n1 = nrm[p + kB], n2 = nrm[p + 2 * kB];
     const double u0 = du[p], u1 = du[p + kB], u2 = du[p + 2 * kB];
-    const double kn = kc[p + kConstKn * kcs], ks = kc[p + kConstKs * kcs], TA = kc[p + kConstTA * kcs],
-                 CA = kc[p + kConstCA * kcs];
-    const double br = brk[p], lost_far = kc[p + kConstLostFar * kcs];
+    const double kn = kc[p], ks = kc[p + kcs], TA = kc[p + 2 * kcs], CA = kc[p + 3 * kcs];
+    const double br = brk[p], lost_far = kc[p + 4 * kcs];
     const bool broken = br != 0.0;
     const double ddn = u0 * n0 + u1 * n1 + u2 * n2;
     const double d0 = u0 - ddn * n0, d1 = u1 - ddn * n1, d2 = u2 - ddn * n2;
@@ -104,32 +104,11 @@ inline __attribute__((always_inline)) void springs_intact_row(
     wsb[p] = blend(sl | open, 0.0, -(fe0 * u0 + fe1 * u1 + fe2 * u2));
     wdb[p] = blend(sl | open, 0.0, -(fd0 * u0 + fd1 * u1 + fd2 * u2));
   }
-}
-
-/// springs_intact_row on the three rows of a block of nf surfaces (an AVX2 clone where the CPU
-/// has it): nrm and kc per surface, the rest per slot (pair_blocks.hpp) from the block's first,
-/// the state's planes sps apart, the forces' fps apart. w: the spring and damping work, added
-/// in the pairs' order (surface by surface, node by node), as the scalar kernel would (a vector
-/// reduction would reorder the sum).
-__attribute__((target_clones("avx2", "default"))) void springs_intact(
-    int nf, const double* __restrict nrm, const double* __restrict du, const double* __restrict kc,
-    std::int64_t kcs, const double* __restrict brk, double tan_phi, double a_damp, bool breakable, double lost,
-    double* __restrict st, std::int64_t sps, double* __restrict slow, double* __restrict fo, std::int64_t fps,
-    double* __restrict w) {
-  double wsb[kB], wdb[kB];
-  for (int k = 0; k < 3; ++k) {
-    const int o = k * kSpringBlock;
-    springs_intact_row(nf, nrm, du + o, kc, kcs, brk + o, tan_phi, a_damp, breakable, lost, st + kPairFn * sps + o,
-                       st + kPairFsX * sps + o, st + kPairFsY * sps + o, st + kPairFsZ * sps + o,
-                       st + kPairDn * sps + o, st + kPairDsX * sps + o, st + kPairDsY * sps + o,
-                       st + kPairDsZ * sps + o, slow + o, fo + o, fo + fps + o, fo + 2 * fps + o, wsb + o, wdb + o);
-  }
   double ws = 0, wd = 0;
-  for (int f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) {
-      ws += wsb[k * kSpringBlock + f];
-      wd += wdb[k * kSpringBlock + f];
-    }
+  for (int p = 0; p < np; ++p) {
+    ws += wsb[p];
+    wd += wdb[p];
+  }
   w[0] += ws;
   w[1] += wd;
 }
@@ -408,10 +387,10 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
   if (3 * m_.num_nodes() > std::numeric_limits<std::uint32_t>::max())
     throw InputError("model: too many nodes (" + std::to_string(m_.num_nodes()) + ") for 32-bit offsets");
   vs_gather_.resize(8 * nvs);
-  // The surfaces' spring constants as 5 planes (the vectorised kernel reads them with unit
-  // stride): kn, ks, T A/3, C A/3 and the separation distance of a broken pair.
-  const std::size_t npr = 3 * nvs, nfs = surface_stride(nvs);
-  surf_const_.assign(kSurfaceConstPlanes * nfs, 0.0);
+  // The pairs' spring constants as 5 planes of the pairs (the vectorised kernel reads them with
+  // unit stride): kn, ks, T A/3, C A/3 and the separation distance of a broken pair.
+  const std::size_t npr = 3 * nvs;
+  pair_const_.resize(5 * npr);
   for (std::size_t s = 0; s < nvs; ++s) {
     const double* a0 = &m_.x0[3 * m_.vs_nodes[6 * s]];
     const double* a1 = &m_.x0[3 * m_.vs_nodes[6 * s + 2]];
@@ -431,16 +410,14 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
     const double area = m_.vs_area[s] / 3.0;
     const double c[5] = {m_.vs_kn[s], m_.vs_ks[s], area * m_.concrete.tension, area * m_.concrete.cohesion,
                          0.2 * std::sqrt(m_.vs_area[s])};
-    for (int j = 0; j < kSurfaceConstPlanes; ++j) surf_const_[j * nfs + s] = c[j];
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 5; ++j) pair_const_[j * npr + 3 * s + k] = c[j];
   }
   {
-    // Node -> its node pairs, 2 slot + side (side 1: b; pair_blocks.hpp), in the order of the
-    // pairs' indices (the order of the gather, spring_forces); unused entries point at the zero
-    // after each plane's last slot, as side b (+0.0: a sum with it is the sum without it, bit for bit).
-    const std::size_t zero = pair_stride(npr);
-    if (2 * (zero + 1) > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
-      throw InputError("model: too many virtual surfaces (" + std::to_string(nvs) + ") for 32-bit pair codes");
-    const std::int32_t none = static_cast<std::int32_t>(2 * zero + 1);
+    // Node -> its node pairs, 2 p + side (side 1: b), in the order of the pairs' indices (the
+    // order of the gather, spring_forces); unused entries point at the zero entry after the last
+    // pair of each plane, as side b (+0.0: a sum with it is the sum without it, bit for bit).
+    const std::int32_t none = static_cast<std::int32_t>(2 * 3 * nvs + 1);
     node_pairs_.assign(3 * m_.num_concrete_nodes, none);
     std::vector<std::int32_t> fill(nn, 0);
     for (std::size_t s = 0; s < nvs; ++s)
@@ -450,9 +427,9 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
           if (nd < 0 || static_cast<std::size_t>(nd) >= m_.num_concrete_nodes || fill[nd] >= 3)
             throw InputError("model: block node " + std::to_string(nd) +
                              " is not a concrete node on at most 3 virtual surfaces");
-          node_pairs_[3 * nd + fill[nd]++] = static_cast<std::int32_t>(2 * pair_slot(3 * s + k) + side);
+          node_pairs_[3 * nd + fill[nd]++] = static_cast<std::int32_t>(2 * (3 * s + k) + side);
         }
-    sp_force_.assign(3 * (zero + 1), 0.0);  // 3 planes of the slots and a zero
+    sp_force_.assign(3 * (3 * nvs + 1), 0.0);  // 3 planes of 3 nvs + 1
   }
   // Element -> its virtual surfaces (code s) and symmetry faces (code -1 - f), for erosion.
   {
@@ -521,7 +498,10 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
     s_.mc[4 * e + 2] = s_.mc[4 * e + 3] = 0.0;
   }
   s_.alive.assign(ne, 1);
-  s_.sp.assign(kPairStatePlanes * pair_stride(3 * nvs), 0.0);
+  s_.sp_fn.assign(3 * nvs, 0.0);
+  s_.sp_fs.assign(9 * nvs, 0.0);  // planes: x of every pair, then y, then z
+  s_.sp_dn.assign(3 * nvs, 0.0);
+  s_.sp_ds.assign(9 * nvs, 0.0);
   s_.sp_broken.assign(3 * nvs, 0);
   s_.sym_fn.assign(3 * m_.num_sym(), 0.0);
   s_.sym_dn.assign(3 * m_.num_sym(), 0.0);
@@ -744,8 +724,8 @@ void Solver::separate_eroded() {
       if (code >= 0) {
         for (int k = 0; k < 3; ++k) {
           s_.sp_broken[3 * code + k] = 2;
-          s_.sp_at(3 * code + k, kPairFn) = 0.0;
-          for (int i = 0; i < 3; ++i) s_.sp_at(3 * code + k, kPairFsX + i) = 0.0;
+          s_.sp_fn[3 * code + k] = 0.0;
+          for (int i = 0; i < 3; ++i) s_.sp_fs[i * 3 * m_.num_vs() + 3 * code + k] = 0.0;
         }
       } else {
         // Broken, but still held off the plane by its mirror image (symmetry_forces).
@@ -773,27 +753,27 @@ void Solver::spring_forces() {
   const double* u = s_.u.data();
   const double* v = s_.v.data();
   const std::uint32_t* vsg = vs_gather_.data();
-  const double* sc0 = surf_const_.data();
+  const double* pc = pair_const_.data();
   double* pf = sp_force_.data();
-  double* sst = s_.sp.data();
+  double* sfn = s_.sp_fn.data();
+  double* sfs = s_.sp_fs.data();
+  double* sdn = s_.sp_dn.data();
+  double* sds = s_.sp_ds.data();
   std::uint8_t* sbr = s_.sp_broken.data();
   const double a_damp = beta > 0 && dt > 0 ? beta / dt : 0.0;
+  const std::int64_t npr = 3 * nvs, npf = npr + 1;  // the planes' lengths: pairs; pairs + the zero entry
   const std::int64_t nblocks = (nvs + kSpringBlock - 1) / kSpringBlock;
-  // The planes' lengths (pair_blocks.hpp): surfaces, pairs, pairs and the zero slot.
-  const std::int64_t kcs = static_cast<std::int64_t>(surface_stride(nvs));
-  const std::int64_t sps = static_cast<std::int64_t>(pair_stride(3 * nvs)), fps = sps + 1;
   double w_spring = 0, w_damp = 0;
 #pragma omp parallel reduction(+ : w_spring, w_damp)
   {
-    // Per-block buffers: the surfaces' normals; the pairs' relative increments, broken flags and
-    // kernel flags, by slot (pair_blocks.hpp).
-    double nrm[3 * kSpringBlock], dub[9 * kSpringBlock], brk[3 * kSpringBlock], slow[3 * kSpringBlock];
+    // Per-block buffers of the pairs' normals, relative increments, constants and forces.
+    double nrm[9 * kSpringBlock], dub[9 * kSpringBlock], brk[3 * kSpringBlock], slow[3 * kSpringBlock];
     // Blocks dealt round-robin: the impact zone (yielding elements, broken pairs: the slow
     // path) is spread over the threads, deterministically for a given thread count.
 #pragma omp for schedule(static, 1)
     for (std::int64_t b = 0; b < nblocks; ++b) {
       const std::int64_t s0 = b * kSpringBlock, s1 = std::min<std::int64_t>(nvs, s0 + kSpringBlock);
-      const int nf = static_cast<int>(s1 - s0);
+      const int np = static_cast<int>(3 * (s1 - s0));
       // Gather: the current normal of the a-side face (the pair's faces stay close while the
       // springs hold) and each pair's relative displacement increment.
       for (std::int64_t s = s0; s < s1; ++s) {
@@ -812,56 +792,53 @@ void Solver::spring_forces() {
           for (int i = 0; i < 3; ++i) xa[k][i] = x0[o[k] + i] + u[o[k] + i];
         double n[3];
         face_normal(xa[0], xa[1], xa[2], n);  // oriented from a to b (the node order above)
-        const std::int64_t fi = s - s0;
-        for (int i = 0; i < 3; ++i) nrm[fi + i * kSpringBlock] = n[i];
         for (int k = 0; k < 3; ++k) {
-          const std::int64_t q = k * kSpringBlock + fi;  // the pair's slot in the block
+          const std::int64_t q = 3 * (s - s0) + k;
           const double* va = v + g[2 * k];
           const double* vb = v + g[2 * k + 1];
-          for (int i = 0; i < 3; ++i) dub[q + i * kB] = (vb[i] - va[i]) * dt;
+          for (int i = 0; i < 3; ++i) {
+            nrm[q + i * kB] = n[i];
+            dub[q + i * kB] = (vb[i] - va[i]) * dt;
+          }
           brk[q] = sbr[3 * s + k];  // as a double (0, 1, 2): no byte lanes in the kernel
         }
       }
-      // The block's first surface and first slot in the planes (pair_blocks.hpp).
-      const double* kc = sc0 + s0;
-      double* st = sst + b * kB;
-      double* fo = pf + b * kB;
+      const std::int64_t p0 = 3 * s0;
       double w[2] = {0, 0};
       if (p_.scalar_kernels)
-        for (int k = 0; k < 3; ++k) std::fill(slow + k * kSpringBlock, slow + k * kSpringBlock + nf, 1.0);
+        std::fill(slow, slow + np, 1.0);
       else
-        springs_intact(nf, nrm, dub, kc, kcs, brk, tan_phi, a_damp, breakable, lost_close, st, sps, slow, fo, fps, w);
+        springs_intact(np, nrm, dub, pc + p0, npr, brk, tan_phi, a_damp, breakable, lost_close, sfn + p0, sfs + p0,
+                       sfs + npr + p0, sfs + 2 * npr + p0, sdn + p0, sds + p0, sds + npr + p0,
+                       sds + 2 * npr + p0, slow, pf + p0, pf + npf + p0, pf + 2 * npf + p0, w);
       w_spring += w[0];
       w_damp += w[1];
-      // The rest (broken, breaking or slipping pairs) through the full kernel, in the pairs' order.
-      for (int fi = 0; fi < nf; ++fi)
-        for (int k = 0; k < 3; ++k) {
-          const int q = k * kSpringBlock + fi;
-          const std::int64_t p = 3 * (s0 + fi) + k;
-          if (slow[q] == 0.0) continue;
-          if (slow[q] == 2.0) {  // open, and now too far from its partner: separated for good
-            sbr[p] = 2;
-            continue;
-          }
-          const double* c = kc + fi;  // its surface's constants, a plane apart
-          SpringConsts sc{c[kConstKn * kcs], c[kConstKs * kcs], c[kConstTA * kcs], c[kConstCA * kcs], tan_phi, beta, breakable};
-          sc.lost = lost_close;
-          sc.lost_far = c[kConstLostFar * kcs];
-          double* sq = st + q;  // its state, a plane apart
-          const double nq[3] = {nrm[fi], nrm[fi + kSpringBlock], nrm[fi + 2 * kSpringBlock]};
-          const double dq[3] = {dub[q], dub[q + kB], dub[q + 2 * kB]};
-          double fsq[3] = {sq[kPairFsX * sps], sq[kPairFsY * sps], sq[kPairFsZ * sps]};
-          double dsq[3] = {sq[kPairDsX * sps], sq[kPairDsY * sps], sq[kPairDsZ * sps]};
-          double fq[3];
-          const SpringWork sw = semi_spring_step(sc, nq, dq, dt, sq[kPairFn * sps], fsq, sq[kPairDn * sps], dsq, sbr[p], fq);
-          for (int i = 0; i < 3; ++i) {
-            sq[(kPairFsX + i) * sps] = fsq[i];
-            sq[(kPairDsX + i) * sps] = dsq[i];
-            fo[i * fps + q] = fq[i];
-          }
-          w_spring += sw.work;
-          w_damp += sw.damping_work;
+      // The rest (broken, breaking or slipping pairs) through the full kernel.
+      for (int q = 0; q < np; ++q) {
+        if (slow[q] == 0.0) continue;
+        if (slow[q] == 2.0) {  // open, and now too far from its partner: separated for good
+          sbr[p0 + q] = 2;
+          continue;
         }
+        const std::int64_t p = p0 + q;
+        const double* c = pc + p;  // its constants, a plane apart
+        SpringConsts sc{c[0], c[npr], c[2 * npr], c[3 * npr], tan_phi, beta, breakable};
+        sc.lost = lost_close;
+        sc.lost_far = c[4 * npr];
+        const double nq[3] = {nrm[q], nrm[q + kB], nrm[q + 2 * kB]};
+        const double dq[3] = {dub[q], dub[q + kB], dub[q + 2 * kB]};
+        double fsq[3] = {sfs[p], sfs[npr + p], sfs[2 * npr + p]};
+        double dsq[3] = {sds[p], sds[npr + p], sds[2 * npr + p]};
+        double fq[3];
+        const SpringWork sw = semi_spring_step(sc, nq, dq, dt, sfn[p], fsq, sdn[p], dsq, sbr[p], fq);
+        for (int i = 0; i < 3; ++i) {
+          sfs[i * npr + p] = fsq[i];
+          sds[i * npr + p] = dsq[i];
+          pf[i * npf + p] = fq[i];
+        }
+        w_spring += sw.work;
+        w_damp += sw.damping_work;
+      }
     }
   }
   work_local_[kWorkSpring] += w_spring;
@@ -876,11 +853,11 @@ void Solver::spring_forces() {
     double a0 = 0, a1 = 0, a2 = 0;
     for (int k = 0; k < 3; ++k) {
       const std::int32_t c = ndp[3 * i + k];
-      const double* q = pf + (c >> 1);  // x, y, z a plane apart
+      const double* q = pf + (c >> 1);
       const bool b = c & 1;
       a0 += negate_unless(b, q[0]);
-      a1 += negate_unless(b, q[fps]);
-      a2 += negate_unless(b, q[2 * fps]);
+      a1 += negate_unless(b, q[npf]);
+      a2 += negate_unless(b, q[2 * npf]);
     }
     f[3 * i] += a0;
     f[3 * i + 1] += a1;
@@ -1015,9 +992,8 @@ Energy Solver::energy() const {
   }
   for (std::size_t p = 0; p < 3 * nvs; ++p) {
     const double kn = m_.vs_kn[p / 3], ks = m_.vs_ks[p / 3];
-    const double fs[3] = {s_.sp_at(p, kPairFsX), s_.sp_at(p, kPairFsY), s_.sp_at(p, kPairFsZ)};
-    const double fn = s_.sp_at(p, kPairFn);
-    en.spring += 0.5 * (fn * fn / kn + (fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]) / ks);
+    const double fs[3] = {s_.sp_fs[p], s_.sp_fs[3 * nvs + p], s_.sp_fs[6 * nvs + p]};
+    en.spring += 0.5 * (s_.sp_fn[p] * s_.sp_fn[p] / kn + (fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]) / ks);
   }
   for (std::size_t p = 0; p < 3 * m_.num_sym(); ++p)
     en.spring += 0.25 * s_.sym_fn[p] * s_.sym_fn[p] / m_.sym_kn[p / 3];  // this quarter's half

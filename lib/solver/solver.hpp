@@ -15,7 +15,6 @@
 #include "material/mohr_coulomb.hpp"
 #include "model/model.hpp"
 #include "solver/fiber_coupling.hpp"
-#include "solver/pair_blocks.hpp"
 #include "solver/run_params.hpp"
 
 namespace cdem {
@@ -44,22 +43,16 @@ struct SolverState {
   std::vector<double> sig;             ///< 6 per element: stress (Voigt xx yy zz xy yz zx)
   std::vector<double> mc;              ///< 4 per concrete element: C, T, gamma_p, eps_p
   std::vector<std::uint8_t> alive;     ///< per element: 0 once eroded
-  /// The node pairs' state, 8 planes (PairPlane) of sp_stride() slots (pair_blocks.hpp): normal
-  /// force fn (compression positive), shear force fs on side b (x, y, z), normal deformation dn
-  /// (opening positive), tangential deformation ds (x, y, z). Read and write it through sp_at().
-  std::vector<double> sp;
-  std::vector<std::uint8_t> sp_broken; ///< per node pair (in the pairs' order)
+  std::vector<double> sp_fn;           ///< per node pair: normal force (compression positive)
+  std::vector<double> sp_fs;           ///< 3 per node pair: shear force on side b, as 3 planes (x of every pair, then y, z)
+  std::vector<double> sp_dn;           ///< per node pair: normal deformation (opening positive)
+  std::vector<double> sp_ds;           ///< 3 per node pair: tangential deformation, as 3 planes like sp_fs
+  std::vector<std::uint8_t> sp_broken; ///< per node pair
   std::vector<double> sym_fn;          ///< per symmetry node pair: normal force (compression positive)
   std::vector<double> sym_dn;          ///< per symmetry node pair: opening (2 x the node's distance off the plane)
   std::vector<std::uint8_t> sym_broken;///< per symmetry node pair
   std::vector<double> work;            ///< accumulated work terms (see Solver::Work)
   std::vector<double> contact_fs;      ///< 3 per concrete node: contact friction force
-
-  /// Plane j (PairPlane) of node pair p.
-  double sp_at(std::size_t p, int j) const { return sp[j * sp_stride() + pair_slot(p)]; }
-  double& sp_at(std::size_t p, int j) { return sp[j * sp_stride() + pair_slot(p)]; }
-  std::size_t num_pairs() const { return sp_broken.size(); }
-  std::size_t sp_stride() const { return pair_stride(num_pairs()); }
 };
 
 class Solver {
@@ -126,16 +119,15 @@ class Solver {
   /// 8 per virtual surface, the spring gather's offsets (3 x node): a0 b0 a1 b1 a2 b2, then the
   /// a-side nodes that span the normal with a0 (a1 a2, or a2 a1 where vs_sign_ is -1).
   std::vector<std::uint32_t> vs_gather_;
-  /// The spring constants of each virtual surface (its three node pairs share them), 5 planes
-  /// (SurfaceConst) of surface_stride() slots: kn, ks, T A/3, C A/3 and the separation
-  /// distance of a broken pair (SpringConsts).
-  std::vector<double> surf_const_;
+  /// The spring constants of each node pair, as 5 planes of the pairs: kn, ks, T A/3, C A/3 and
+  /// the separation distance of a broken pair (SpringConsts).
+  std::vector<double> pair_const_;
   /// Spring forces of this step: the force on side b of each node pair (a gets -F), as 3
-  /// planes (x, y, z) of pair_stride() + 1 slots (pair_blocks.hpp); the last slot of each plane
-  /// is a zero. Each pair writes only its own entries: no races.
+  /// planes of (pairs + 1): the last entry of each plane is a zero. Each pair writes only its
+  /// own entries: no races.
   std::vector<double> sp_force_;
-  /// 3 per concrete node: its node pairs as 2 slot + side (side 1: b), in the pairs' order; a
-  /// block node lies on at most 3 faces of its block, so on at most 3 pairs. Unused: the zero slot.
+  /// 3 per concrete node: its node pairs as 2 p + side (side 1: b), in the pairs' order; a block
+  /// node lies on at most 3 faces of its block, so on at most 3 pairs. Unused: the planes' last (zero) entry.
   /// The gather is a dense sum per node in the pairs' order (deterministic for any thread count).
   std::vector<std::int32_t> node_pairs_;
   std::vector<std::int32_t> proj_nodes_;

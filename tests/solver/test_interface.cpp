@@ -56,7 +56,7 @@ TEST(VirtualSurface, PulledApartBreaksAtTA) {
     prescribe(s, m, va);
     s.step();
     double tension = 0;
-    for (int q = 0; q < 3; ++q) tension -= s.state().sp_at(q, kPairFn);
+    for (int q = 0; q < 3; ++q) tension -= s.state().sp_fn[q];
     peak = std::max(peak, tension);
   }
   ASSERT_TRUE(s.state().sp_broken[0] && s.state().sp_broken[1] && s.state().sp_broken[2]);
@@ -64,13 +64,13 @@ TEST(VirtualSurface, PulledApartBreaksAtTA) {
   EXPECT_NEAR(peak / TA, 1.0, 0.01) << "peak " << peak << " N, T A " << TA << " N";
   EXPECT_EQ(s.crack_faces(), 1);
   // Broken: no force, but the deformation keeps growing (crack width, Eq. 21).
-  const double dn0 = s.state().sp_at(0, kPairDn);
+  const double dn0 = s.state().sp_dn[0];
   for (int k = 0; k < 10; ++k) {
     prescribe(s, m, va);
     s.step();
   }
-  EXPECT_EQ(s.state().sp_at(0, kPairFn), 0.0);
-  EXPECT_GT(s.state().sp_at(0, kPairDn), dn0);
+  EXPECT_EQ(s.state().sp_fn[0], 0.0);
+  EXPECT_GT(s.state().sp_dn[0], dn0);
 }
 
 TEST(VirtualSurface, ShearedSlipsAtCAPlusFnTanPhi) {
@@ -90,7 +90,7 @@ TEST(VirtualSurface, ShearedSlipsAtCAPlusFnTanPhi) {
     s.step();
   }
   double Fn = 0;
-  for (int q = 0; q < 3; ++q) Fn += s.state().sp_at(q, kPairFn);
+  for (int q = 0; q < 3; ++q) Fn += s.state().sp_fn[q];
   ASSERT_NEAR(Fn / Fn_target, 1.0, 1e-9);
   const double cap = kConcrete.cohesion * A + Fn_target * std::tan(kConcrete.friction_deg * M_PI / 180);
   const double ws = cap / 3 / (m.vs_ks[0] * 2 * s.dt() * 2000);
@@ -100,7 +100,7 @@ TEST(VirtualSurface, ShearedSlipsAtCAPlusFnTanPhi) {
     prescribe(s, m, slide);
     s.step();
     double fs = 0;
-    for (int q = 0; q < 3; ++q) fs += s.state().sp_at(q, kPairFsX);
+    for (int q = 0; q < 3; ++q) fs += s.state().sp_fs[q];  // x plane (SolverState::sp_fs)
     peak = std::max(peak, std::abs(fs));
   }
   ASSERT_TRUE(s.state().sp_broken[0]);
@@ -112,8 +112,8 @@ TEST(VirtualSurface, ShearedSlipsAtCAPlusFnTanPhi) {
   }
   double fs = 0, fn = 0;
   for (int q = 0; q < 3; ++q) {
-    fs += s.state().sp_at(q, kPairFsX);
-    fn += s.state().sp_at(q, kPairFn);
+    fs += s.state().sp_fs[q];  // x plane (SolverState::sp_fs)
+    fn += s.state().sp_fn[q];
   }
   EXPECT_NEAR(std::abs(fs) / (fn * std::tan(kConcrete.friction_deg * M_PI / 180)), 1.0, 1e-6);
 }

@@ -43,7 +43,7 @@ TEST(VectorKernels, BitIdenticalToTheScalarLaw) {
     ss.step();
     const SolverState& a = sv.state();
     std::int64_t closed = 0;
-    for (std::size_t p = 0; p < a.sp_broken.size(); ++p) closed += a.sp_broken[p] == 1 && a.sp_at(p, kPairDn) < 0;
+    for (std::size_t p = 0; p < a.sp_broken.size(); ++p) closed += a.sp_broken[p] == 1 && a.sp_dn[p] < 0;
     max_closed = std::max(max_closed, closed);
   }
   const SolverState& a = sv.state();
@@ -63,6 +63,9 @@ TEST(VectorKernels, BitIdenticalToTheScalarLaw) {
   EXPECT_EQ(a.sig, b.sig);
   EXPECT_EQ(a.mc, b.mc);
   EXPECT_EQ(a.alive, b.alive);
-  EXPECT_EQ(a.sp, b.sp);
+  EXPECT_EQ(a.sp_fn, b.sp_fn);
+  EXPECT_EQ(a.sp_fs, b.sp_fs);
+  EXPECT_EQ(a.sp_dn, b.sp_dn);
+  EXPECT_EQ(a.sp_ds, b.sp_ds);
   EXPECT_EQ(a.sp_broken, b.sp_broken);
 }
