@@ -161,35 +161,6 @@ void FiberCoupling::drive(std::size_t k, const double vel[3]) {
   for (int d = 0; d < 3; ++d) drive_v_[3 * k + d] = vel[d];
 }
 
-namespace {
-
-/// Central differences for nk fibre nodes (Eq. 17-19): v += f / m dt, u += v dt, with im = 1 / m
-/// per node and v, u, f 3 per node. Returns the number of nodes whose u is not finite. An AVX2
-/// clone where the CPU has it (no FMA: the scalar operations in their order); the rest of this
-/// file is built for the baseline ISA, where the loop ran 2 wide.
-__attribute__((target_clones("avx2", "default"))) std::int64_t advance_fibre_nodes(
-    int nk, const double* __restrict im, const double* __restrict ff, double dt, double* __restrict vv,
-    double* __restrict uu) {
-  std::int64_t nbad = 0;
-  for (int p = 0; p < nk; ++p) {
-    const double mk = im[p];
-    const double v0 = vv[3 * p] + ff[3 * p] * mk * dt, v1 = vv[3 * p + 1] + ff[3 * p + 1] * mk * dt,
-                 v2 = vv[3 * p + 2] + ff[3 * p + 2] * mk * dt;
-    const double u0 = uu[3 * p] + v0 * dt, u1 = uu[3 * p + 1] + v1 * dt, u2 = uu[3 * p + 2] + v2 * dt;
-    vv[3 * p] = v0;
-    vv[3 * p + 1] = v1;
-    vv[3 * p + 2] = v2;
-    uu[3 * p] = u0;
-    uu[3 * p + 1] = u1;
-    uu[3 * p + 2] = u2;
-    // |u| <= DBL_MAX: finite (false for inf and NaN).
-    nbad += !((std::fabs(u0) <= DBL_MAX) & (std::fabs(u1) <= DBL_MAX) & (std::fabs(u2) <= DBL_MAX));
-  }
-  return nbad;
-}
-
-}  // namespace
-
 double FiberCoupling::forces(const double* u, const double* v, const double* sig, const std::uint8_t* alive,
                              double dt, double* f) {
   (void)u;  // the block nodes enter through their increments v dt only
@@ -386,7 +357,21 @@ std::int64_t FiberCoupling::integrate_nodes(std::size_t k0, int nk, const double
   std::int64_t nbad = 0;
   if (driven_.empty()) {
     // The usual case, straight-line (vectorised): v += f / m dt, u += v dt (Eq. 17-19).
-    nbad = advance_fibre_nodes(nk, im + k0, ff, dt, vv + 3 * k0, uu + 3 * k0);
+    for (int p = 0; p < nk; ++p) {
+      const std::size_t k = k0 + p;
+      const double mk = im[k];
+      const double v0 = vv[3 * k] + ff[3 * p] * mk * dt, v1 = vv[3 * k + 1] + ff[3 * p + 1] * mk * dt,
+                   v2 = vv[3 * k + 2] + ff[3 * p + 2] * mk * dt;
+      const double u0 = uu[3 * k] + v0 * dt, u1 = uu[3 * k + 1] + v1 * dt, u2 = uu[3 * k + 2] + v2 * dt;
+      vv[3 * k] = v0;
+      vv[3 * k + 1] = v1;
+      vv[3 * k + 2] = v2;
+      uu[3 * k] = u0;
+      uu[3 * k + 1] = u1;
+      uu[3 * k + 2] = u2;
+      // |u| <= DBL_MAX: finite (false for inf and NaN).
+      nbad += !((std::fabs(u0) <= DBL_MAX) & (std::fabs(u1) <= DBL_MAX) & (std::fabs(u2) <= DBL_MAX));
+    }
   } else {
     for (int p = 0; p < nk; ++p) {
       const std::size_t k = k0 + p;
