@@ -71,7 +71,9 @@ fi
 {
   echo "# Grind time of the CDEM step (cdem-bench)"
   echo
-  echo "Reproduce: \`make -f Makefile.cases bench\` (= \`bash bench/run.sh $BUILD\`)."
+  echo "Reproduce: \`make -f Makefile.cases bench\` (= \`bash bench/run.sh [BUILD]\`). To compare two builds"
+  echo "on this shared host: \`bash bench/ab.sh BENCH_A BENCH_B\` (paired runs, one per core); deterministic"
+  echo "counts (instructions, cache misses, mispredicted branches by function): \`bash bench/counts.sh BENCH\`."
   echo "Machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores available,"
   echo "$(free -g | awk '/Mem:/{print $2}') GB RAM; $(c++ --version | head -1); $(date -u +%Y-%m-%d)."
   echo "Each figure is the fastest of $REPEAT runs (the machine may be shared: the fastest run"

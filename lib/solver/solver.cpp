@@ -380,10 +380,9 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
       for (int c = 0; c < 3; ++c) elem_dm0inv_[9 * e + 3 * r + c] = grad[r + 1][c];
   }
 
-  // Orientation of each virtual surface's a-side face against its normal, the surfaces'
-  // spring constants, and each node's pairs in the order of their indices (the order of the
+  // The spring gather's node offsets (oriented along each virtual surface's normal), the
+  // surfaces' spring constants, and each node's pairs in the order of their indices (the order of the
   // gather, spring_forces).
-  vs_sign_.resize(nvs);
   if (3 * m_.num_nodes() > std::numeric_limits<std::uint32_t>::max())
     throw InputError("model: too many nodes (" + std::to_string(m_.num_nodes()) + ") for 32-bit offsets");
   vs_gather_.resize(8 * nvs);
@@ -398,15 +397,17 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
     double n[3];
     face_normal(a0, a1, a2, n);
     const double* n0 = &m_.vs_normal[3 * s];
-    vs_sign_[s] = (n[0] * n0[0] + n[1] * n0[1] + n[2] * n0[2]) >= 0 ? 1 : -1;
+    const bool along = (n[0] * n0[0] + n[1] * n0[1] + n[2] * n0[2]) >= 0;  // the a-side face against the normal
     // The gather's offsets (3 x node: a double's index, zero-extended on load). Where the a-side
-    // face is oriented against the normal, its second and third nodes swap for the normal: the
-    // cross product is then exactly the negated one (x y - y x is antisymmetric in floating
-    // point too), and so is the unit normal, as sign x n was.
+    // face is not oriented along the normal, its second and third nodes swap for it: the
+    // cross product is then the negated one bit for bit (p1 q2 - p2 q1 is antisymmetric in
+    // floating point too), and so is the unit normal: the orientation costs the loop nothing.
+    // Only a component that is exactly zero comes out +0 where negating gives -0, the same
+    // number in every sum, product and comparison that follows.
     std::uint32_t* g = &vs_gather_[8 * s];
     for (int q = 0; q < 6; ++q) g[q] = static_cast<std::uint32_t>(3 * m_.vs_nodes[6 * s + q]);
-    g[6] = vs_sign_[s] > 0 ? g[2] : g[4];
-    g[7] = vs_sign_[s] > 0 ? g[4] : g[2];
+    g[6] = along ? g[2] : g[4];
+    g[7] = along ? g[4] : g[2];
     const double area = m_.vs_area[s] / 3.0;
     const double c[5] = {m_.vs_kn[s], m_.vs_ks[s], area * m_.concrete.tension, area * m_.concrete.cohesion,
                          0.2 * std::sqrt(m_.vs_area[s])};

@@ -115,9 +115,9 @@ class Solver {
   std::vector<double> f_;             ///< 3 per node: force of this step
   std::vector<double> elem_dm0inv_;   ///< 9 per element: inverse of the initial edge matrix
   std::vector<double> elem_v0_;       ///< initial volume
-  std::vector<std::int8_t> vs_sign_;  ///< orientation of the a-side face against the normal
   /// 8 per virtual surface, the spring gather's offsets (3 x node): a0 b0 a1 b1 a2 b2, then the
-  /// a-side nodes that span the normal with a0 (a1 a2, or a2 a1 where vs_sign_ is -1).
+  /// a-side nodes that span the normal (Model::vs_normal) with a0: a1 a2, or a2 a1 where the
+  /// a-side face is oriented against it.
   std::vector<std::uint32_t> vs_gather_;
   /// The spring constants of each node pair, as 5 planes of the pairs: kn, ks, T A/3, C A/3 and
   /// the separation distance of a broken pair (SpringConsts).

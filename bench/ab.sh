@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# A/B timing of two cdem-bench binaries on a shared host (issue 7): A and B run at the same time,
+# one per core, and swap cores every round; each round is one cdem-bench on 1 thread. Both see
+# the same minute of the host (the other tenants' load moves the grind time by 20-50 % within the
+# hour: two binaries timed one after the other compare two different minutes), and each slows
+# the other by the same share of the L3 and of the memory bus.
+#   bash bench/ab.sh [-r ROUNDS] [-s STEPS] BENCH_A BENCH_B [MODEL [CASE]]
+#   e.g. bash bench/ab.sh -r 10 /tmp/old/cdem-bench build/bin/cdem-bench
+# Prints per round the total grind time (ns per element-step) of A and B, then the means, the
+# ratio B/A of the means, and in how many rounds B was faster. A ratio within about 3 % of 1, or
+# B faster in about half the rounds, is no difference.
+set -euo pipefail
+usage() { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; }
+ROUNDS=8
+STEPS=200
+while getopts "r:s:h" o; do
+  case $o in
+    r) ROUNDS=$OPTARG ;;
+    s) STEPS=$OPTARG ;;
+    h) usage; exit 0 ;;
+    *) usage >&2; exit 2 ;;
+  esac
+done
+shift $((OPTIND - 1))
+[ $# -ge 2 ] || { echo "ab.sh: need two cdem-bench binaries (bash bench/ab.sh -h)" >&2; exit 2; }
+A=$1 B=$2
+MODEL=${3:-out/plain-1080/model.h5}
+CASE=${4:-cases/plain-1080/case.ini}
+for x in "$A" "$B"; do [ -x "$x" ] || { echo "ab.sh: $x: not an executable" >&2; exit 1; }; done
+[ -f "$MODEL" ] || { echo "ab.sh: $MODEL: no such model" >&2; exit 1; }
+[ "$(nproc)" -ge 2 ] || { echo "ab.sh: needs 2 cores" >&2; exit 1; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+one() {  # core binary out
+  taskset -c "$1" "$2" "$MODEL" --config "$CASE" --threads-list 1 --steps "$STEPS" --warmup 30 --repeat 2 2>&1 |
+    sed -n 's/^threads=1 .*grind_ns=\([0-9.]*\).*/\1/p' >>"$3"
+}
+for r in $(seq "$ROUNDS"); do
+  if [ $((r % 2)) = 1 ]; then ca=0 cb=1; else ca=1 cb=0; fi
+  one $ca "$A" "$tmp/a" & one $cb "$B" "$tmp/b" & wait
+  echo "round $r: A $(tail -1 "$tmp/a") B $(tail -1 "$tmp/b") ns per element-step"
+done
+paste "$tmp/a" "$tmp/b" | awk '{a += $1; b += $2; n++; w += ($2 < $1)}
+  END { if (n == 0) { print "ab.sh: no timings (did cdem-bench run?)"; exit 1 }
+        printf "A mean %.1f, B mean %.1f ns per element-step; B/A %.3f; B faster in %d of %d rounds\n", a / n, b / n, b / a, w, n }'
