@@ -27,6 +27,11 @@ std::string at(const SolverState& s) {
 constexpr int kSpringBlock = 128;
 constexpr int kB = 3 * kSpringBlock;  // node pairs per block: the stride of the buffers' planes
 constexpr int kGatherAhead = 16;      // faces between a prefetch of the b side and its use
+// Blocks a thread takes at a time in the element and spring loops. One at a time, each thread's
+// streams through the planes skip every other block (3 kB per plane in the spring loop), which
+// the hardware prefetchers follow badly: 2 threads on plain-1080 ran 6-15 % slower in the median
+// of 10-12 alternating rounds (session 7, bench/changes.md).
+constexpr int kDealt = 4;
 
 /// The semi-spring kernel (semi_spring_step) on a block of np node pairs for the usual cases:
 /// an intact pair that neither breaks nor slips this step, and a broken pair that is open (or
@@ -644,9 +649,9 @@ void Solver::element_forces() {
 #pragma omp parallel reduction(+ : w_elem, w_damp) reduction(max : bad) reduction(|| : newly_eroded)
   {
     std::uint8_t slow[kElemBlock];
-    // Blocks dealt round-robin: the impact zone (yielding elements, broken pairs: the slow
-    // path) is spread over the threads, deterministically for a given thread count.
-#pragma omp for schedule(static, 1)
+    // Blocks dealt round-robin, kDealt at a time: the impact zone (yielding elements, broken
+    // pairs: the slow path) is spread over the threads, deterministically for a given thread count.
+#pragma omp for schedule(static, kDealt)
     for (std::int64_t b = 0; b < nblocks; ++b) {
       const std::int64_t e0 = b * kElemBlock, e1 = std::min(nce, e0 + kElemBlock);
       double w[2] = {0, 0};
@@ -769,9 +774,9 @@ void Solver::spring_forces() {
   {
     // Per-block buffers of the pairs' normals, relative increments, constants and forces.
     double nrm[9 * kSpringBlock], dub[9 * kSpringBlock], brk[3 * kSpringBlock], slow[3 * kSpringBlock];
-    // Blocks dealt round-robin: the impact zone (yielding elements, broken pairs: the slow
-    // path) is spread over the threads, deterministically for a given thread count.
-#pragma omp for schedule(static, 1)
+    // Blocks dealt round-robin, kDealt at a time: the impact zone (yielding elements, broken
+    // pairs: the slow path) is spread over the threads, deterministically for a given thread count.
+#pragma omp for schedule(static, kDealt)
     for (std::int64_t b = 0; b < nblocks; ++b) {
       const std::int64_t s0 = b * kSpringBlock, s1 = std::min<std::int64_t>(nvs, s0 + kSpringBlock);
       const int np = static_cast<int>(3 * (s1 - s0));
