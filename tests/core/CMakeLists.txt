@@ -1,0 +1,1 @@
+cdem_test(test_blend test_blend.cpp)
