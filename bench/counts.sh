@@ -8,7 +8,8 @@
 #   e.g. bash bench/counts.sh build/bin/cdem-bench out/plain-1080/model.h5 cases/plain-1080/case.ini
 # Environment: COUNT_STEPS (timed steps, default 30; 2 warm-up steps are counted too), COUNT_LL
 # (the simulated last-level cache, bytes, default 16 MiB: what one core of this EPYC sees at best).
-# Prints a markdown table; the set-up (reading the model) is in the totals but not in the rows.
+# Prints a markdown table of the step's functions (the set-up: reading the model, the stable
+# step, is left out).
 # Cycles are not simulated: a mispredicted branch costs about 15-20 cycles on Zen, a miss of the
 # last level ~200-300, an instruction ~0.3-0.5 at this code's IPC.
 set -euo pipefail
@@ -25,11 +26,9 @@ trap 'rm -rf "$tmp"' EXIT
 valgrind --tool=cachegrind --cache-sim=yes --branch-sim=yes --LL=$LL,16,64 \
   --cachegrind-out-file="$tmp/cg.out" "$BIN" "$MODEL" --config "$CASE" --threads-list 1 \
   --steps "$STEPS" --warmup 2 --repeat 1 >"$tmp/log" 2>&1 || { tail -5 "$tmp/log" >&2; exit 1; }
-tets=$(grep -m1 -oE 'tets=[0-9]+|elements=[0-9]+' "$tmp/log" | head -1 | cut -d= -f2 || true)
-if [ -z "$tets" ]; then
-  tets=$(h5dump -d /model/elem_nodes -H "$MODEL" 2>/dev/null | grep -m1 -oE 'DIMS \( *[0-9]+' | grep -oE '[0-9]+$' || true)
-fi
-[ -n "$tets" ] || { echo "counts.sh: cannot tell the number of elements of $MODEL" >&2; exit 1; }
+# cdem-bench's first line: model=NAME elements=N block_nodes=... (the tets of the model).
+tets=$(sed -n 's/^model=.* elements=\([0-9]*\) .*/\1/p' "$tmp/log" | head -1)
+[ -n "$tets" ] || { echo "counts.sh: cdem-bench printed no model line (see its output)" >&2; exit 1; }
 n=$(( (STEPS + 2) * tets ))
 echo "| function | instructions | LL misses (read + write) | mispredicted branches |"
 echo "|---|---|---|---|"
@@ -37,7 +36,7 @@ cg_annotate --show=Ir,DLmr,DLmw,Bcm,Bim "$tmp/cg.out" 2>/dev/null | sed 's/([^)]
   /^ *[0-9,]+ +[0-9,.]+ +[0-9,.]+ +[0-9,.]+ +[0-9,.]+ +(\?\?\?|.*:)/ {
     name = $0; sub(/^ *[0-9,]+ +[0-9,.]+ +[0-9,.]+ +[0-9,.]+ +[0-9,.]+ +/, "", name)
     sub(/^[^:]*:/, "", name); sub(/\(.*$/, "", name)
-    if (name !~ /cdem::/ || name ~ /setup|Solver::Solver|read_|write_|estimate_dt/) next
+    if (name !~ /cdem::/ || name ~ /setup|Solver::Solver|read_|write_|estimate_dt|add_block_stiffness/) next
     for (i = 1; i <= 5; ++i) { v[i] = $i; gsub(/[,.]/, "", v[i]) }
     ir[name] += v[1]; ll[name] += v[2] + v[3]; bm[name] += v[4] + v[5]
   }
