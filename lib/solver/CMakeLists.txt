@@ -1,1 +1,13 @@
-target_sources(cdem PRIVATE solver.cpp run.cpp options.cpp fiber_coupling.cpp)
+# The time-step loop. spring_gather_v3.cpp is the AVX2 copy of the spring loop's gather, picked
+# at run time where the CPU has it; no FMA contraction (bit-identical to the scalar loop), and
+# sqrt without errno so that it stays a vector instruction.
+target_sources(cdem PRIVATE solver.cpp run.cpp options.cpp fiber_coupling.cpp spring_gather.cpp)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=x86-64-v3 CDEM_HAVE_MARCH_X86_64_V3)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CDEM_HAVE_MARCH_X86_64_V3)
+  target_sources(cdem PRIVATE spring_gather_v3.cpp)
+  set_source_files_properties(spring_gather.cpp TARGET_DIRECTORY cdem PROPERTIES
+                              COMPILE_DEFINITIONS CDEM_SPRING_GATHER_X86=1)
+  set_source_files_properties(spring_gather_v3.cpp TARGET_DIRECTORY cdem PROPERTIES
+                              COMPILE_OPTIONS "-march=x86-64-v3;-ffp-contract=off;-fno-math-errno")
+endif()

@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "solver/element_kernel.hpp"
 #include "interface/semi_spring.hpp"
+#include "solver/spring_gather.hpp"
 
 namespace cdem {
 
@@ -26,7 +27,6 @@ std::string at(const SolverState& s) {
 // Surfaces per block of the spring loop: the block's buffers (about 40 kB) stay in L1/L2.
 constexpr int kSpringBlock = 128;
 constexpr int kB = 3 * kSpringBlock;  // node pairs per block: the stride of the buffers' planes
-constexpr int kGatherAhead = 16;      // faces between a prefetch of the b side and its use
 // Blocks a thread takes at a time in the element and spring loops. One at a time, each thread's
 // streams through the planes skip every other block (3 kB per plane in the spring loop), which
 // the hardware prefetchers follow badly: 2 threads on plain-1080 ran 6-15 % slower in the median
@@ -419,6 +419,15 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
     for (int k = 0; k < 3; ++k)
       for (int j = 0; j < 5; ++j) pair_const_[j * npr + 3 * s + k] = c[j];
   }
+  // The spring gather's AVX2 copy loads 4 doubles at each node offset: allowed in a block of
+  // surfaces only where that load stays inside x0, u and v (offset + 3 < 3 x nodes).
+  {
+    const std::size_t nblk = (nvs + kSpringBlock - 1) / kSpringBlock;
+    spring_vec_ok_.assign(nblk, 1);
+    for (std::size_t s = 0; s < nvs; ++s)
+      for (int q = 0; q < 8; ++q)
+        if (static_cast<std::size_t>(vs_gather_[8 * s + q]) + 3 >= 3 * nn) spring_vec_ok_[s / kSpringBlock] = 0;
+  }
   {
     // Node -> its node pairs, 2 p + side (side 1: b), in the order of the pairs' indices (the
     // order of the gather, spring_forces); unused entries point at the zero entry after the last
@@ -781,34 +790,9 @@ void Solver::spring_forces() {
       const std::int64_t s0 = b * kSpringBlock, s1 = std::min<std::int64_t>(nvs, s0 + kSpringBlock);
       const int np = static_cast<int>(3 * (s1 - s0));
       // Gather: the current normal of the a-side face (the pair's faces stay close while the
-      // springs hold) and each pair's relative displacement increment.
-      for (std::int64_t s = s0; s < s1; ++s) {
-        const std::uint32_t* g = vsg + 8 * s;  // a0 b0 a1 b1 a2 b2, the normal's 2nd and 3rd node
-        if (s + kGatherAhead < nvs) {
-          // The b side is a neighbour block, near but not next in memory: on a mesh that does
-          // not fit the cache, ask for its velocities a few faces ahead.
-          const std::uint32_t* ga = vsg + 8 * (s + kGatherAhead);
-          __builtin_prefetch(v + ga[1]);
-          __builtin_prefetch(v + ga[3]);
-          __builtin_prefetch(v + ga[5]);
-        }
-        const std::uint32_t o[3] = {g[0], g[6], g[7]};
-        double xa[3][3];
-        for (int k = 0; k < 3; ++k)
-          for (int i = 0; i < 3; ++i) xa[k][i] = x0[o[k] + i] + u[o[k] + i];
-        double n[3];
-        face_normal(xa[0], xa[1], xa[2], n);  // oriented from a to b (the node order above)
-        for (int k = 0; k < 3; ++k) {
-          const std::int64_t q = 3 * (s - s0) + k;
-          const double* va = v + g[2 * k];
-          const double* vb = v + g[2 * k + 1];
-          for (int i = 0; i < 3; ++i) {
-            nrm[q + i * kB] = n[i];
-            dub[q + i * kB] = (vb[i] - va[i]) * dt;
-          }
-          brk[q] = sbr[3 * s + k];  // as a double (0, 1, 2): no byte lanes in the kernel
-        }
-      }
+      // springs hold) and each pair's relative displacement increment (solver/spring_gather.hpp).
+      spring_gather(SpringGatherIn{s0, s1, nvs, vsg, x0, u, v, sbr, dt}, SpringGatherOut{kB, nrm, dub, brk},
+                    !p_.scalar_kernels && spring_vec_ok_[b]);
       const std::int64_t p0 = 3 * s0;
       double w[2] = {0, 0};
       if (p_.scalar_kernels)

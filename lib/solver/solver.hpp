@@ -119,6 +119,9 @@ class Solver {
   /// a-side nodes that span the normal (Model::vs_normal) with a0: a1 a2, or a2 a1 where the
   /// a-side face is oriented against it.
   std::vector<std::uint32_t> vs_gather_;
+  /// Per block of the spring loop: 1 where the gather's AVX2 copy may read 4 doubles at every
+  /// offset of its surfaces (solver/spring_gather.hpp).
+  std::vector<std::uint8_t> spring_vec_ok_;
   /// The spring constants of each node pair, as 5 planes of the pairs: kn, ks, T A/3, C A/3 and
   /// the separation distance of a broken pair (SpringConsts).
   std::vector<double> pair_const_;

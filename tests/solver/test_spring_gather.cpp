@@ -1,0 +1,102 @@
+// The spring loop's gather (solver/spring_gather.hpp): the scalar loop against the closed form of
+// one face, and the AVX2 copy against the scalar loop bit for bit on random nodes, normals of any
+// orientation, every broken flag and a block whose length is not a multiple of 4.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "solver/spring_gather.hpp"
+
+namespace cdem {
+namespace {
+
+constexpr int kB = 96;  // the planes' stride (pairs per block of 32 surfaces)
+
+struct Planes {
+  std::vector<double> nrm = std::vector<double>(3 * kB, -7.0), dub = std::vector<double>(3 * kB, -7.0),
+                      brk = std::vector<double>(kB, -7.0);
+  SpringGatherOut out() { return SpringGatherOut{kB, nrm.data(), dub.data(), brk.data()}; }
+};
+
+TEST(SpringGather, OneFaceClosedForm) {
+  // a0 = (0,0,0), a1 = (2,0,0), a2 = (0,3,0) after u: the normal is +z; b nodes move by v.
+  std::vector<double> x0 = {0, 0, 0, 1, 0, 0, 0, 1, 0, 9, 9, 9, 9, 9, 9, 9, 9, 9, 0, 0, 0};
+  std::vector<double> u(x0.size(), 0.0), v(x0.size(), 0.0);
+  u[3] = 1;  // a1 at (2, 0, 0)
+  u[7] = 2;  // a2 at (0, 3, 0)
+  for (int d = 0; d < 3; ++d) {
+    v[9 + d] = 1.0 + d;    // b0
+    v[12 + d] = -2.0;      // b1
+    v[15 + d] = 0.5 * d;   // b2
+    v[d] = 0.25;           // a0
+  }
+  const std::vector<std::uint32_t> g = {0, 9, 3, 12, 6, 15, 3, 6};
+  const std::vector<std::uint8_t> sbr = {0, 1, 2};
+  Planes p;
+  spring_gather(SpringGatherIn{0, 1, 1, g.data(), x0.data(), u.data(), v.data(), sbr.data(), 0.1}, p.out(), false);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(p.nrm[k], 0.0);
+    EXPECT_EQ(p.nrm[k + kB], 0.0);
+    EXPECT_EQ(p.nrm[k + 2 * kB], 1.0);
+    EXPECT_EQ(p.brk[k], static_cast<double>(k));
+  }
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_DOUBLE_EQ(p.dub[0 + d * kB], (1.0 + d - 0.25) * 0.1);  // b0 - a0
+    EXPECT_DOUBLE_EQ(p.dub[1 + d * kB], (-2.0 - v[3 + d]) * 0.1);  // b1 - a1
+    EXPECT_DOUBLE_EQ(p.dub[2 + d * kB], (0.5 * d - v[6 + d]) * 0.1);
+  }
+}
+
+TEST(SpringGather, VectorCopyIsTheScalarLoopBitForBit) {
+  if (!spring_gather_vectorised()) GTEST_SKIP() << "no AVX2 copy on this build or CPU";
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const int nn = 200, nvs = 70;  // 17 groups of 4 surfaces and a tail of 2
+  std::vector<double> x0(3 * nn), u(3 * nn), v(3 * nn);
+  for (int i = 0; i < 3 * nn; ++i) {
+    x0[i] = 0.01 * i + U(rng);
+    u[i] = 1e-4 * U(rng);
+    v[i] = 50.0 * U(rng);
+  }
+  std::uniform_int_distribution<int> node(0, nn - 2);  // offset + 3 < 3 nn: the AVX2 loads stay inside
+  std::vector<std::uint32_t> g(8 * nvs);
+  std::vector<std::uint8_t> sbr(3 * nvs);
+  for (int s = 0; s < nvs; ++s) {
+    for (int q = 0; q < 6; ++q) {  // six different nodes
+      bool fresh = false;
+      while (!fresh) {
+        g[8 * s + q] = 3 * node(rng);
+        fresh = true;
+        for (int r = 0; r < q; ++r) fresh = fresh && g[8 * s + r] != g[8 * s + q];
+      }
+    }
+    const bool along = rng() & 1;  // either orientation of the a-side face
+    g[8 * s + 6] = along ? g[8 * s + 2] : g[8 * s + 4];
+    g[8 * s + 7] = along ? g[8 * s + 4] : g[8 * s + 2];
+    for (int k = 0; k < 3; ++k) sbr[3 * s + k] = static_cast<std::uint8_t>(rng() % 3);
+  }
+  // One face degenerate (its three a-side nodes at one point): both copies give the zero normal.
+  g[8 * 5 + 6] = g[8 * 5 + 7] = g[8 * 5];
+  for (std::int64_t s0 = 0; s0 < nvs; s0 += 32) {
+    const std::int64_t s1 = std::min<std::int64_t>(nvs, s0 + 32);
+    const SpringGatherIn in{s0, s1, nvs, g.data(), x0.data(), u.data(), v.data(), sbr.data(), 3.7e-9};
+    Planes a, b;
+    spring_gather(in, a.out(), false);
+    spring_gather(in, b.out(), true);
+    EXPECT_EQ(std::memcmp(a.nrm.data(), b.nrm.data(), a.nrm.size() * sizeof(double)), 0) << "block " << s0;
+    EXPECT_EQ(std::memcmp(a.dub.data(), b.dub.data(), a.dub.size() * sizeof(double)), 0) << "block " << s0;
+    EXPECT_EQ(std::memcmp(a.brk.data(), b.brk.data(), a.brk.size() * sizeof(double)), 0) << "block " << s0;
+    const int np = static_cast<int>(3 * (s1 - s0));
+    for (int q = 0; q < np; ++q) {  // unit normals (or zero), where the planes were written
+      const double l = std::hypot(a.nrm[q], a.nrm[q + kB], a.nrm[q + 2 * kB]);
+      if (s0 + q / 3 == 5) EXPECT_EQ(l, 0.0);
+      else EXPECT_NEAR(l, 1.0, 1e-14);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace cdem
