@@ -44,8 +44,8 @@ constexpr int kDealt = 4;
 /// each pair); kc: the pairs' constants (Solver::pair_const_ from the block's first pair), 5
 /// planes kcs apart, kn, ks, T A, C A and the separation distance lost_far; brk: the broken
 /// flag (0, 1, 2) as a double; lost: the closing beyond which a broken pair separates (SpringConsts);
-/// fn, fs (x, y, z planes), dn, ds (x, y, z): the pairs' state (SolverState); fo (x, y, z): the
-/// force on b, out (only for pairs not flagged 1); w: the spring and damping work of the pairs
+/// fn, fs (x, y, z planes), dn, ds (x, y, z): the pairs' state (SolverState); fo (x, y, z, 0 per
+/// pair): the force on b, out (only for pairs not flagged 1); w: the spring and damping work of the pairs
 /// done here, added. Every array is doubles read with unit stride and every select is a blend
 /// (core/blend.hpp): the loop vectorises 4 wide with AVX2 (a byte array in it would make GCC
 /// take 32 pairs at once and spill).
@@ -54,8 +54,8 @@ __attribute__((target_clones("avx2", "default"))) void springs_intact(
     std::int64_t kcs, const double* __restrict brk, double tan_phi, double a_damp, bool breakable, double lost,
     double* __restrict fn_, double* __restrict fsx,
     double* __restrict fsy, double* __restrict fsz, double* __restrict dn_, double* __restrict dsx,
-    double* __restrict dsy, double* __restrict dsz, double* __restrict slow, double* __restrict fox, double* __restrict foy,
-    double* __restrict foz, double* __restrict w) {
+    double* __restrict dsy, double* __restrict dsz, double* __restrict slow, double* __restrict fo,
+    double* __restrict w) {
   // No `omp simd`: GCC sizes an omp simd loop for the translation unit's default ISA (2 doubles),
   // not for the AVX2 clone. The work terms go into per-pair buffers and are summed afterwards in
   // the pairs' order, as the scalar kernel would (a vector reduction would reorder the sum).
@@ -102,9 +102,10 @@ __attribute__((target_clones("avx2", "default"))) void springs_intact(
     dsx[p] = blend(sl, e0, e0n);
     dsy[p] = blend(sl, e1, e1n);
     dsz[p] = blend(sl, e2, e2n);
-    fox[p] = blend(open, 0.0, fe0 + fd0);
-    foy[p] = blend(open, 0.0, fe1 + fd1);
-    foz[p] = blend(open, 0.0, fe2 + fd2);
+    fo[4 * p] = blend(open, 0.0, fe0 + fd0);
+    fo[4 * p + 1] = blend(open, 0.0, fe1 + fd1);
+    fo[4 * p + 2] = blend(open, 0.0, fe2 + fd2);
+    fo[4 * p + 3] = 0.0;
     // An open pair's work is exactly +0 in semi_spring_step (fe = +0): adding 0.0 here is the same.
     wsb[p] = blend(sl | open, 0.0, -(fe0 * u0 + fe1 * u1 + fe2 * u2));
     wdb[p] = blend(sl | open, 0.0, -(fd0 * u0 + fd1 * u1 + fd2 * u2));
@@ -147,6 +148,9 @@ __attribute__((target_clones("avx2", "default"))) int integrate_dofs(
   *vmax = std::max(*vmax, a);  // a NaN velocity is caught by bad (its u is NaN)
   return bad;
 }
+
+// Block nodes per chunk of the spring forces' gather per node (the threads' unit of work).
+constexpr std::int64_t kNodeChunk = 1024;
 
 // Degrees of freedom per chunk of the integration (the threads' unit of work).
 constexpr std::int64_t kIntegrateChunk = 3 * 1024;
@@ -444,7 +448,7 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
                              " is not a concrete node on at most 3 virtual surfaces");
           node_pairs_[3 * nd + fill[nd]++] = static_cast<std::int32_t>(2 * (3 * s + k) + side);
         }
-    sp_force_.assign(3 * (3 * nvs + 1), 0.0);  // 3 planes of 3 nvs + 1
+    sp_force_.assign(4 * (3 * nvs + 1), 0.0);  // x, y, z, 0 per pair; the last pair a zero
   }
   // Element -> its virtual surfaces (code s) and symmetry faces (code -1 - f), for erosion.
   {
@@ -776,7 +780,7 @@ void Solver::spring_forces() {
   double* sds = s_.sp_ds.data();
   std::uint8_t* sbr = s_.sp_broken.data();
   const double a_damp = beta > 0 && dt > 0 ? beta / dt : 0.0;
-  const std::int64_t npr = 3 * nvs, npf = npr + 1;  // the planes' lengths: pairs; pairs + the zero entry
+  const std::int64_t npr = 3 * nvs;  // the planes' length
   const std::int64_t nblocks = (nvs + kSpringBlock - 1) / kSpringBlock;
   double w_spring = 0, w_damp = 0;
 #pragma omp parallel reduction(+ : w_spring, w_damp)
@@ -800,7 +804,7 @@ void Solver::spring_forces() {
       else
         springs_intact(np, nrm, dub, pc + p0, npr, brk, tan_phi, a_damp, breakable, lost_close, sfn + p0, sfs + p0,
                        sfs + npr + p0, sfs + 2 * npr + p0, sdn + p0, sds + p0, sds + npr + p0,
-                       sds + 2 * npr + p0, slow, pf + p0, pf + npf + p0, pf + 2 * npf + p0, w);
+                       sds + 2 * npr + p0, slow, pf + 4 * p0, w);
       w_spring += w[0];
       w_damp += w[1];
       // The rest (broken, breaking or slipping pairs) through the full kernel.
@@ -824,7 +828,7 @@ void Solver::spring_forces() {
         for (int i = 0; i < 3; ++i) {
           sfs[i * npr + p] = fsq[i];
           sds[i * npr + p] = dsq[i];
-          pf[i * npf + p] = fq[i];
+          pf[4 * p + i] = fq[i];
         }
         w_spring += sw.work;
         w_damp += sw.damping_work;
@@ -834,25 +838,14 @@ void Solver::spring_forces() {
   work_local_[kWorkSpring] += w_spring;
   work_local_[kWorkDamp] += w_damp;
   // Gather per node: the forces of its (at most) 3 pairs in the pairs' order, +F on side b and
-  // -F on side a (negation is exact); an unused entry points at the planes' zero entry.
+  // -F on side a (negation is exact); an unused entry points at the zero pair after the last
+  // (solver/spring_gather.hpp).
   const std::int64_t nn = static_cast<std::int64_t>(m_.num_concrete_nodes);
-  const std::int32_t* ndp = node_pairs_.data();
-  double* f = f_.data();
+  const std::int64_t nchunk = (nn + kNodeChunk - 1) / kNodeChunk;
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < nn; ++i) {
-    double a0 = 0, a1 = 0, a2 = 0;
-    for (int k = 0; k < 3; ++k) {
-      const std::int32_t c = ndp[3 * i + k];
-      const double* q = pf + (c >> 1);
-      const bool b = c & 1;
-      a0 += negate_unless(b, q[0]);
-      a1 += negate_unless(b, q[npf]);
-      a2 += negate_unless(b, q[2 * npf]);
-    }
-    f[3 * i] += a0;
-    f[3 * i + 1] += a1;
-    f[3 * i + 2] += a2;
-  }
+  for (std::int64_t c = 0; c < nchunk; ++c)
+    spring_node_gather(c * kNodeChunk, std::min(nn, (c + 1) * kNodeChunk), node_pairs_.data(), pf, f_.data(),
+                       !p_.scalar_kernels);
 }
 
 void Solver::symmetry_forces() {

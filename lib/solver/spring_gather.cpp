@@ -1,6 +1,7 @@
 // The scalar gather of the spring loop and the pick of the AVX2 copy (spring_gather.hpp).
 #include "solver/spring_gather.hpp"
 
+#include "core/blend.hpp"
 #include "solver/element_kernel.hpp"
 
 namespace cdem {
@@ -66,6 +67,30 @@ void spring_gather(const SpringGatherIn& in, const SpringGatherOut& out, bool ve
   (void)vec;
 #endif
   gather_scalar(in, out, s, in.s1);
+}
+
+void spring_node_gather(std::int64_t i0, std::int64_t i1, const std::int32_t* node_pairs, const double* pair_force,
+                        double* f, bool vec) {
+#if CDEM_SPRING_GATHER_X86
+  if (vec && spring_gather_vectorised()) return v3::spring_node_gather(i0, i1, node_pairs, pair_force, f);
+#else
+  (void)vec;
+#endif
+  for (std::int64_t i = i0; i < i1; ++i) {
+    double a0 = 0, a1 = 0, a2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      const std::int32_t c = node_pairs[3 * i + k];
+      const double* q = pair_force + 4 * static_cast<std::int64_t>(c >> 1);
+      const bool b = c & 1;
+      // Branch-free: side a or b is as good as random from node to node (core/blend.hpp).
+      a0 += negate_unless(b, q[0]);
+      a1 += negate_unless(b, q[1]);
+      a2 += negate_unless(b, q[2]);
+    }
+    f[3 * i] += a0;
+    f[3 * i + 1] += a1;
+    f[3 * i + 2] += a2;
+  }
 }
 
 }  // namespace cdem

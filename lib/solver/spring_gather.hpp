@@ -44,6 +44,14 @@ constexpr int kGatherAhead = 16;
 /// every node's 4-double load stays inside x0, u and v (offset + 3 < 3 x nodes).
 void spring_gather(const SpringGatherIn& in, const SpringGatherOut& out, bool vec);
 
+/// The semi-springs' forces into the block nodes i0 .. i1 - 1 (the second half of the spring
+/// loop): f_i += the sum of its pairs' forces, in the pairs' order from 0, +F where node i is a
+/// pair's side b and -F where it is side a. node_pairs: 3 per node, 2 p + side (an unused entry:
+/// the zero pair after the last); pair_force: x, y, z, 0 per pair (4 doubles: one load each).
+/// vec: the AVX2 copy may be used (same operations per component, the same bits).
+void spring_node_gather(std::int64_t i0, std::int64_t i1, const std::int32_t* node_pairs, const double* pair_force,
+                        double* f, bool vec);
+
 /// True when spring_gather's AVX2 copy is built and this CPU runs it.
 bool spring_gather_vectorised();
 
@@ -51,6 +59,9 @@ namespace v3 {
 /// The AVX2 copy for surfaces s0 .. s1 - 1 (s1 - s0 a multiple of 4); the pairs' places in the
 /// planes count from in.s0.
 void spring_gather4(const SpringGatherIn& in, const SpringGatherOut& out, std::int64_t s0, std::int64_t s1);
+/// The AVX2 copy of spring_node_gather.
+void spring_node_gather(std::int64_t i0, std::int64_t i1, const std::int32_t* node_pairs, const double* pair_force,
+                        double* f);
 }  // namespace v3
 
 }  // namespace cdem

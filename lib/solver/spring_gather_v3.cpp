@@ -105,4 +105,22 @@ void spring_gather4(const SpringGatherIn& in, const SpringGatherOut& out, std::i
   }
 }
 
+void spring_node_gather(std::int64_t i0, std::int64_t i1, const std::int32_t* node_pairs, const double* pair_force,
+                        double* f) {
+  for (std::int64_t i = i0; i < i1; ++i) {
+    // x, y, z of the sum in lanes 0-2: 0 + F1 + F2 + F3 as the scalar loop adds them, each F
+    // with its sign bit flipped where node i is the pair's side a.
+    v4d acc = {0, 0, 0, 0};
+    for (int k = 0; k < 3; ++k) {
+      const std::int32_t c = node_pairs[3 * i + k];
+      const long long flip = static_cast<long long>(static_cast<unsigned long long>(~c & 1) << 63);
+      const v4i m = {flip, flip, flip, flip};
+      acc += (v4d)((v4i)load(pair_force + 4 * static_cast<std::int64_t>(c >> 1)) ^ m);
+    }
+    f[3 * i] += acc[0];
+    f[3 * i + 1] += acc[1];
+    f[3 * i + 2] += acc[2];
+  }
+}
+
 }  // namespace cdem::v3

@@ -1,6 +1,7 @@
 // The spring loop's gather (solver/spring_gather.hpp): the scalar loop against the closed form of
 // one face, and the AVX2 copy against the scalar loop bit for bit on random nodes, normals of any
-// orientation, every broken flag and a block whose length is not a multiple of 4.
+// orientation, every broken flag and a block whose length is not a multiple of 4; and the gather
+// of the pairs' forces per node (its signs, its order, both copies alike).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -96,6 +97,42 @@ TEST(SpringGather, VectorCopyIsTheScalarLoopBitForBit) {
       else EXPECT_NEAR(l, 1.0, 1e-14);
     }
   }
+}
+
+TEST(SpringNodeGather, SignsAndOrderOfTheSum) {
+  // Pairs 0, 1, 2 and the zero pair 3. Node 0: side b of pair 0, side a of pair 1, unused slot;
+  // node 1: side a of pairs 0 and 2, side b of pair 1.
+  const std::vector<double> pf = {1.0, -2.0, 0.5, 0.0, 4.0, 8.0, -16.0, 0.0, 1e-20, 3.0, -0.0, 0.0, 0, 0, 0, 0};
+  const std::vector<std::int32_t> np = {2 * 0 + 1, 2 * 1 + 0, 2 * 3 + 1, 2 * 0 + 0, 2 * 1 + 1, 2 * 2 + 0};
+  for (const bool vec : {false, true}) {
+    std::vector<double> f = {10.0, 20.0, 30.0, 0.0, 0.0, 0.0};
+    spring_node_gather(0, 2, np.data(), pf.data(), f.data(), vec);
+    EXPECT_EQ(f[0], 10.0 + (1.0 - 4.0));
+    EXPECT_EQ(f[1], 20.0 + (-2.0 - 8.0));
+    EXPECT_EQ(f[2], 30.0 + (0.5 + 16.0));
+    EXPECT_EQ(f[3], (-1.0 + 4.0) - 1e-20);
+    EXPECT_EQ(f[4], (2.0 + 8.0) - 3.0);
+    EXPECT_EQ(f[5], -0.5 - 16.0 + 0.0);
+  }
+}
+
+TEST(SpringNodeGather, VectorCopyIsTheScalarLoopBitForBit) {
+  if (!spring_gather_vectorised()) GTEST_SKIP() << "no AVX2 copy on this build or CPU";
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const int npairs = 300, nn = 500;
+  std::vector<double> pf(4 * (npairs + 1), 0.0);
+  for (int p = 0; p < npairs; ++p)
+    for (int d = 0; d < 3; ++d) pf[4 * p + d] = std::ldexp(U(rng), static_cast<int>(rng() % 40) - 20);
+  pf[4 * 7] = -0.0;  // a signed zero
+  std::vector<std::int32_t> np(3 * nn);
+  for (auto& c : np) c = static_cast<std::int32_t>(rng() % (2 * (npairs + 1)));
+  std::vector<double> fa(3 * nn), fb;
+  for (auto& x : fa) x = U(rng);
+  fb = fa;
+  spring_node_gather(0, nn, np.data(), pf.data(), fa.data(), false);
+  spring_node_gather(0, nn, np.data(), pf.data(), fb.data(), true);
+  EXPECT_EQ(std::memcmp(fa.data(), fb.data(), fa.size() * sizeof(double)), 0);
 }
 
 }  // namespace
