@@ -111,8 +111,11 @@ int main(int argc, char** argv) {
     }
     const double ne = static_cast<double>(m.num_elems());
     const double nf = static_cast<double>(m.fibers.num_nodes());
-    std::printf("model=%s elements=%zu block_nodes=%zu node_pairs=%zu fibre_nodes=%zu\n", label.c_str(),
-                m.num_elems(), m.num_nodes(), 3 * m.num_vs(), m.fibers.num_nodes());
+    // target_elements: the concrete tets, the ones a step computes (a rigid projectile's tets are
+    // counted in elements but never stepped; their number is fixed across the sweep's meshes).
+    std::printf("model=%s elements=%zu block_nodes=%zu node_pairs=%zu fibre_nodes=%zu target_elements=%zu\n",
+                label.c_str(), m.num_elems(), m.num_nodes(), 3 * m.num_vs(), m.fibers.num_nodes(),
+                m.num_concrete_elems);
     std::printf("memory_bytes_per_element model=%.0f solver=%.0f total=%.0f\n", heap_model / ne,
                 heap_solver / ne, (heap_model + heap_solver) / ne);
     std::vector<int> threads;
@@ -141,6 +144,7 @@ int main(int argc, char** argv) {
       std::printf(" output=%.1f", 1e9 * b.output / es);
       if (nf > 0)
         std::printf(" fibre_ns_per_node=%.1f", 1e9 * b.phase[cdem::Solver::kPhaseFibers] / (nf * steps));
+      std::printf(" target_grind_ns=%.1f", 1e9 * b.total / (static_cast<double>(m.num_concrete_elems) * steps));
       std::printf("\n");
       std::fflush(stdout);
     }

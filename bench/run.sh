@@ -81,13 +81,15 @@ fi
   echo "runs of the same minutes. ns per element-step: wall time of a phase / (steps x tets);"
   echo "the step starts from the model's initial state (impact at step 0), warm-up steps untimed."
   echo "\"output\" is the history rows and frames cdem-run's loop records (no file writes)."
+  echo "\"total per target tet\": the same wall time per step of a concrete element (the rigid projectile's"
+  echo "tets are never stepped)."
   echo "Load average (1, 5, 15 min) before the runs: $LOAD0; after: $(cut -d' ' -f1-3 /proc/loadavg)"
   echo "(above 1, other processes shared the cores: 2-thread figures are then not meaningful)."
   echo
   echo "## plain-1080 and frc3-1080 at the paper's mesh"
   echo
-  echo "| model | tets | threads | total | elements | springs | fibres | contact | integration | output | speed-up | fibres ns/fibre node |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
+  echo "| model | tets | threads | total | elements | springs | fibres | contact | integration | output | speed-up | fibres ns/fibre node | total per target tet |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
   for name in plain-1080 frc3-1080; do
     f=$OUT/$name/bench.txt
     ne=$(field "$f" elements model=)
@@ -97,7 +99,7 @@ fi
       g=$(field "$f" grind_ns "$l")
       sp=$(awk -v a="$t1" -v b="$g" 'BEGIN{printf "%.2f", a / b}')
       fn=$(field "$f" fibre_ns_per_node "$l"); fn=${fn:--}
-      echo "| $name | $ne | $th | $g | $(field "$f" elements "$l") | $(field "$f" springs "$l") | $(field "$f" fibres "$l") | $(field "$f" contact "$l") | $(field "$f" integration "$l") | $(field "$f" output "$l") | $sp | $fn |"
+      echo "| $name | $ne | $th | $g | $(field "$f" elements "$l") | $(field "$f" springs "$l") | $(field "$f" fibres "$l") | $(field "$f" contact "$l") | $(field "$f" integration "$l") | $(field "$f" output "$l") | $sp | $fn | $(field "$f" target_grind_ns "$l") |"
     done
   done
   echo
@@ -110,14 +112,20 @@ fi
     echo
     echo "## Scaling sweep (plain-1080 geometry, element sizes x s)"
     echo
-    echo "| s | tets | steps | ns/element-step 1 thread | 2 threads | speed-up | vs smallest (1 thread) | memory B/element (model + solver) |"
-    echo "|---|---|---|---|---|---|---|---|"
-    base=""
+    echo "The projectile's mesh is the same in every mesh of the sweep (its 2344 tets, rigid, are counted"
+    echo "in \"tets\" but never stepped): per tet of the model the small meshes look cheaper by that share;"
+    echo "\"target tets\" are the concrete elements each step computes."
+    echo
+    echo "| s | tets | target tets | steps | ns/element-step 1 thread | 2 threads | speed-up | vs smallest (1 thread) | ns/target-tet-step 1 thread | vs smallest | memory B/element (model + solver) |"
+    echo "|---|---|---|---|---|---|---|---|---|---|---|"
+    base=""; tbase=""
     for s in "${SWEEP_SCALES[@]}"; do
       f=$OUT/sweep-$s/bench.txt
       g1=$(field "$f" grind_ns threads=1); g2=$(field "$f" grind_ns threads=2)
+      t1=$(field "$f" target_grind_ns threads=1)
       [ -z "$base" ] && base=$g1
-      echo "| $s | $(field "$f" elements model=) | $(field "$f" steps threads=1) | $g1 | $g2 | $(awk -v a="$g1" -v b="$g2" 'BEGIN{printf "%.2f", a / b}') | $(awk -v a="$g1" -v b="$base" 'BEGIN{printf "%+.0f %%", 100 * (a / b - 1)}') | $(field "$f" total memory_bytes) |"
+      [ -z "$tbase" ] && tbase=$t1
+      echo "| $s | $(field "$f" elements model=) | $(field "$f" target_elements model=) | $(field "$f" steps threads=1) | $g1 | $g2 | $(awk -v a="$g1" -v b="$g2" 'BEGIN{printf "%.2f", a / b}') | $(awk -v a="$g1" -v b="$base" 'BEGIN{printf "%+.0f %%", 100 * (a / b - 1)}') | $t1 | $(awk -v a="$t1" -v b="$tbase" 'BEGIN{printf "%+.0f %%", 100 * (a / b - 1)}') | $(field "$f" total memory_bytes) |"
     done
   fi
   echo
