@@ -33,7 +33,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 one() {  # core binary out
   taskset -c "$1" "$2" "$MODEL" --config "$CASE" --threads-list 1 --steps "$STEPS" --warmup 30 --repeat 2 2>&1 |
-    sed -n 's/^threads=1 .*grind_ns=\([0-9.]*\).*/\1/p' >>"$3"
+    sed -n 's/^threads=1 .* grind_ns=\([0-9.]*\) .*/\1/p' >>"$3"
 }
 for r in $(seq "$ROUNDS"); do
   if [ $((r % 2)) = 1 ]; then ca=0 cb=1; else ca=1 cb=0; fi
