@@ -57,8 +57,7 @@ __attribute__((target_clones("avx2", "default"))) void springs_intact(
     double* __restrict dsy, double* __restrict dsz, double* __restrict slow, double* __restrict fo,
     double* __restrict w) {
   // No `omp simd`: GCC sizes an omp simd loop for the translation unit's default ISA (2 doubles),
-  // not for the AVX2 clone. The work terms go into per-pair buffers and are summed afterwards in
-  // the pairs' order, as the scalar kernel would (a vector reduction would reorder the sum).
+  // not for the AVX2 clone. The work terms go into per-pair buffers and are summed afterwards.
   double wsb[kB], wdb[kB];
   for (int p = 0; p < np; ++p) {
     const double n0 = nrm[p], n1 = nrm[p + kB], n2 = nrm[p + 2 * kB];
@@ -110,13 +109,22 @@ __attribute__((target_clones("avx2", "default"))) void springs_intact(
     wsb[p] = blend(sl | open, 0.0, -(fe0 * u0 + fe1 * u1 + fe2 * u2));
     wdb[p] = blend(sl | open, 0.0, -(fd0 * u0 + fd1 * u1 + fd2 * u2));
   }
-  double ws = 0, wd = 0;
-  for (int p = 0; p < np; ++p) {
-    ws += wsb[p];
-    wd += wdb[p];
+  // The work terms in 4 partial sums (lane p mod 4), combined at the end. One chain in the pairs'
+  // order, 384 dependent adds a block, was 10 % of this kernel's time (perf, session 8). The sum
+  // regroups, so the history's work terms move in their last bits; no state depends on them.
+  double s4[4] = {0, 0, 0, 0}, d4[4] = {0, 0, 0, 0};
+  int p = 0;
+  for (; p + 4 <= np; p += 4)
+    for (int l = 0; l < 4; ++l) {
+      s4[l] += wsb[p + l];
+      d4[l] += wdb[p + l];
+    }
+  for (; p < np; ++p) {
+    s4[0] += wsb[p];
+    d4[0] += wdb[p];
   }
-  w[0] += ws;
-  w[1] += wd;
+  w[0] += (s4[0] + s4[1]) + (s4[2] + s4[3]);
+  w[1] += (d4[0] + d4[1]) + (d4[2] + d4[3]);
 }
 
 /// Central differences (Eq. 17-19) on n degrees of freedom: v += (f / m - alpha v) dt, u += v dt,
