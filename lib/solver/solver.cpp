@@ -40,16 +40,17 @@ constexpr int kDealt = 4;
 /// kernel's operations in its order and the results are bit-identical to it). Any other pair
 /// (breaking, slipping, or a closed crack in contact) is flagged in slow[] (1.0) with its state
 /// left untouched, for semi_spring_step itself; an open pair that must now be separated for
-/// good is flagged 2.0 (the caller sets its broken flag). nrm, du: 3 planes of kB (x, y, z of
-/// each pair); kc: the pairs' constants (Solver::pair_const_ from the block's first pair), 5
-/// planes kcs apart, kn, ks, T A, C A and the separation distance lost_far; brk: the broken
+/// good is flagged 2.0 (the caller sets its broken flag); returns how many are flagged (the caller
+/// skips its scan of a block with none). nrm, du: 3 planes of kB (x, y, z of each pair); kc: the
+/// pairs' constants (Solver::pair_const_ from the block's first pair), 5 planes kcs apart, kn,
+/// ks, T A, C A and the separation distance lost_far; brk: the broken
 /// flag (0, 1, 2) as a double; lost: the closing beyond which a broken pair separates (SpringConsts);
 /// fn, fs (x, y, z planes), dn, ds (x, y, z): the pairs' state (SolverState); fo (x, y, z, 0 per
 /// pair): the force on b, out (only for pairs not flagged 1); w: the spring and damping work of the pairs
 /// done here, added. Every array is doubles read with unit stride and every select is a blend
 /// (core/blend.hpp): the loop vectorises 4 wide with AVX2 (a byte array in it would make GCC
 /// take 32 pairs at once and spill).
-__attribute__((target_clones("avx2", "default"))) void springs_intact(
+__attribute__((target_clones("avx2", "default"))) std::int64_t springs_intact(
     int np, const double* __restrict nrm, const double* __restrict du, const double* __restrict kc,
     std::int64_t kcs, const double* __restrict brk, double tan_phi, double a_damp, bool breakable, double lost,
     double* __restrict fn_, double* __restrict fsx,
@@ -59,6 +60,7 @@ __attribute__((target_clones("avx2", "default"))) void springs_intact(
   // No `omp simd`: GCC sizes an omp simd loop for the translation unit's default ISA (2 doubles),
   // not for the AVX2 clone. The work terms go into per-pair buffers and are summed afterwards.
   double wsb[kB], wdb[kB];
+  std::int64_t nslow = 0;
   for (int p = 0; p < np; ++p) {
     const double n0 = nrm[p], n1 = nrm[p + kB], n2 = nrm[p + 2 * kB];
     const double u0 = du[p], u1 = du[p + kB], u2 = du[p + 2 * kB];
@@ -93,6 +95,7 @@ __attribute__((target_clones("avx2", "default"))) void springs_intact(
     const double fe0 = fn * n0 + f0, fe1 = fn * n1 + f1, fe2 = fn * n2 + f2;
     // slow: 1 for semi_spring_step, 2 for an open pair now separated for good, 0 done.
     slow[p] = blend(sl, 1.0, blend(lost_now, 2.0, 0.0));
+    nslow += static_cast<std::int64_t>(sl | lost_now);  // 64-bit: the lanes of the doubles
     fn_[p] = blend(sl, fn0, blend(open, 0.0, fn));
     fsx[p] = blend(sl, a0, blend(open, 0.0, f0));
     fsy[p] = blend(sl, a1, blend(open, 0.0, f1));
@@ -125,6 +128,7 @@ __attribute__((target_clones("avx2", "default"))) void springs_intact(
   }
   w[0] += (s4[0] + s4[1]) + (s4[2] + s4[3]);
   w[1] += (d4[0] + d4[1]) + (d4[2] + d4[3]);
+  return nslow;
 }
 
 /// Central differences (Eq. 17-19) on n degrees of freedom: v += (f / m - alpha v) dt, u += v dt,
@@ -807,16 +811,18 @@ void Solver::spring_forces() {
                     !p_.scalar_kernels && spring_vec_ok_[b]);
       const std::int64_t p0 = 3 * s0;
       double w[2] = {0, 0};
+      std::int64_t nslow = np;
       if (p_.scalar_kernels)
         std::fill(slow, slow + np, 1.0);
       else
-        springs_intact(np, nrm, dub, pc + p0, npr, brk, tan_phi, a_damp, breakable, lost_close, sfn + p0, sfs + p0,
+        nslow = springs_intact(np, nrm, dub, pc + p0, npr, brk, tan_phi, a_damp, breakable, lost_close, sfn + p0, sfs + p0,
                        sfs + npr + p0, sfs + 2 * npr + p0, sdn + p0, sds + p0, sds + npr + p0,
                        sds + 2 * npr + p0, slow, pf + 4 * p0, w);
       w_spring += w[0];
       w_damp += w[1];
-      // The rest (broken, breaking or slipping pairs) through the full kernel.
-      for (int q = 0; q < np; ++q) {
+      // The rest (broken, breaking or slipping pairs) through the full kernel; most blocks have
+      // none (away from the impact), and skip the scan.
+      for (int q = 0; q < (nslow > 0 ? np : 0); ++q) {
         if (slow[q] == 0.0) continue;
         if (slow[q] == 2.0) {  // open, and now too far from its partner: separated for good
           sbr[p0 + q] = 2;
