@@ -24,7 +24,8 @@ std::string at(const SolverState& s) {
   return buf;
 }
 
-// Surfaces per block of the spring loop: the block's buffers (about 40 kB) stay in L1/L2.
+// Surfaces per block of the spring loop: the block's buffers (24 kB here and 6 kB in springs_intact)
+// stay in L1/L2; 64 and 256 measured no faster (bench/changes.md, session 8).
 constexpr int kSpringBlock = 128;
 constexpr int kB = 3 * kSpringBlock;  // node pairs per block: the stride of the buffers' planes
 // Blocks a thread takes at a time in the element and spring loops. One at a time, each thread's
