@@ -61,6 +61,17 @@ MohrCoulomb MohrCoulomb::from(double E, double nu, double C, double T, double ph
   const double a = 1.0 - dem, b = -m.N_psi - dem;
   m.k_shear = std::sqrt(0.5 * (a * a + dem * dem + b * b));
   m.pc_inv_kappa = 1.0 / std::sqrt(m.N_phi * m.N_phi + m.N_phi + 1.0);
+  // Tangents of h(c) = cos(acos(c) / 3): h' = sin(acos(c) / 3) / (3 sin(acos(c))), 1/9 at
+  // c = 1. The points crowd towards c = -1, where h's slope grows without bound; with these the
+  // smallest tangent lies at most 0.0065 above h (mc_elastic_by_lode_bound).
+  const double pts[MohrCoulomb::kLodeTangents] = {-0.999, -0.99, -0.95, -0.85, -0.6, -0.1, 0.5, 1.0};
+  for (int k = 0; k < MohrCoulomb::kLodeTangents; ++k) {
+    const double c = pts[k], th = std::acos(c);
+    const double h = std::cos(th / 3.0);
+    const double dh = c < 1.0 ? std::sin(th / 3.0) / (3.0 * std::sin(th)) : 1.0 / 9.0;
+    m.lode_b[k] = dh;
+    m.lode_a[k] = h - dh * c;
+  }
   return m;
 }
 

@@ -32,6 +32,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/blend.hpp"
 #include "material/elastic.hpp"
 #include "material/principal.hpp"
 
@@ -62,6 +63,11 @@ struct MohrCoulomb {
   double inv_den = 0;  ///< 1 / (sc1 - sc3 N_phi)
   double k_shear = 0;  ///< d gamma_p per unit |lambda_s| (FLAC3D's shear measure)
   double pc_inv_kappa = 0;  ///< 1 / sqrt(N_phi^2 + N_phi + 1), the elastic pre-check's bound
+  /// Tangents of h(c) = cos(acos(c) / 3) on [-1, 1], h(c) <= lode_a[k] + lode_b[k] c for every
+  /// k (h is concave): the Lode-angle bound of mc_elastic_by_lode_bound. Not material constants,
+  /// but kept with them to reach the vectorised element pass in one pointer.
+  static constexpr int kLodeTangents = 8;
+  double lode_a[kLodeTangents] = {}, lode_b[kLodeTangents] = {};
   /// Off (default): FLAC3D's single-plane shear return, as the paper. On: where that return
   /// would reverse the order of sigma2 and one of its neighbours (the stress then still lies
   /// outside the surface: at a corner of the hexagonal cone), return to the edge where two
@@ -230,6 +236,47 @@ inline bool mc_surely_elastic(const MohrCoulomb& m, double C, double Tc, const d
   const double room = room_t < room_s ? room_t : room_s;
   // R^2 = 2/3 ss < room^2, with a relative margin far above round-off.
   return room > 0.0 && (2.0 / 3.0) * ss < room * room * (1.0 - 1e-10);
+}
+
+/// A sufficient test that the trial stress is elastic, between mc_surely_elastic and
+/// mc_elastic_by_invariants: no trigonometry and no branch, so that the vectorised element pass
+/// runs it in lanes. The extreme principal values are p + 2 r h(c) and p - 2 r h(-c), r =
+/// sqrt(J2 / 3), c = J3 / (2 r^3) = cos(3 theta), h(c) = cos(acos(c) / 3) (principal.hpp);
+/// h is concave on [-1, 1], so the smallest of its tangents (MohrCoulomb::lode_a, lode_b) is an
+/// upper bound, above it by at most 0.0065 (at c = -1, where h's slope is unbounded).
+/// mc_surely_elastic bounds the deviator by its norm at every Lode angle: in the uniaxial
+/// compression of a penetration (c = -1) that overstates sigma1 - N_phi sigma3 's deviatoric
+/// part 1.57 times (Table 1, phi = 40 deg) and sigma3 's twice; this bound, by at most 1.3 %.
+/// The margin is mc_elastic_by_invariants': 1e-6 (|p| + 2r + 2 C sqrt(N_phi) + |T|)
+/// (1 + N_phi), far above the round-off of c (the tangents' slopes, at most 6.5, do not
+/// amplify it much), so that it never calls a yielding state elastic.
+#if defined(__GNUC__)
+inline __attribute__((always_inline))
+#else
+inline
+#endif
+bool mc_elastic_by_lode_bound(const MohrCoulomb& m, double C, double Tc, const double sig[6]) {
+  const double p = (sig[0] + sig[1] + sig[2]) * (1.0 / 3.0);
+  const double dx = sig[0] - p, dy = sig[1] - p, dz = sig[2] - p;
+  const double xy = sig[3], yz = sig[4], zx = sig[5];
+  const double J2 = 0.5 * (dx * dx + dy * dy + dz * dz) + (xy * xy + yz * yz + zx * zx);
+  const double J3 = dx * (dy * dz - yz * yz) - xy * (xy * dz - yz * zx) + zx * (xy * yz - dy * zx);
+  const double r = std::sqrt(J2 * (1.0 / 3.0));
+  const double r3 = 2.0 * r * r * r;
+  // Any c in [-1, 1] bounds an isotropic state (r = 0); the blends keep NaN and inf out.
+  double c = blend(r3 > 0.0, J3 / blend(r3 > 0.0, r3, 1.0), 0.0);
+  c = blend(c > 1.0, 1.0, c);
+  c = blend(c < -1.0, -1.0, c);
+  double hp = m.lode_a[0] + m.lode_b[0] * c, hm = m.lode_a[0] - m.lode_b[0] * c;
+  for (int k = 1; k < MohrCoulomb::kLodeTangents; ++k) {
+    const double tp = m.lode_a[k] + m.lode_b[k] * c, tm = m.lode_a[k] - m.lode_b[k] * c;
+    hp = blend(tp < hp, tp, hp);
+    hm = blend(tm < hm, tm, hm);
+  }
+  const double s3 = p + 2.0 * r * hp, s1 = p - 2.0 * r * hm;
+  const double csn = 2.0 * C * m.sqrt_N_phi;
+  const double margin = 1e-6 * (std::fabs(p) + 2.0 * r + csn + std::fabs(Tc)) * (1.0 + m.N_phi);
+  return (s1 - s3 * m.N_phi + csn > margin) & (s3 - Tc < -margin);
 }
 
 /// The second, exact-to-1e-8 pre-check: f_s and f_t from the trigonometric extreme principal

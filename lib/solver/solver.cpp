@@ -197,7 +197,8 @@ void elements_elastic_lanes(int n, const double* __restrict in, double* __restri
   constexpr int L = kElemLanes;
   // Planes of `in`: 0-11 x0 + u of the 4 nodes, 12-23 v, 24-32 Dm^-1 (row-major), 33 V0,
   // 34 alive (1 or 0), 35-40 stress, 41 C, 42 T. Of `out`: 0-11 forces, 12-17 the updated
-  // stress, 18 slow (1 or 0), 19 stress work, 20 damping work.
+  // stress, 18 slow (1: dead, eroding or inverted; 0.5: the circle of the elastic pre-check
+  // cannot tell; 0: done), 19 stress work, 20 damping work.
   const double tK = kPlastic ? mc->K : ec.K, tG = kPlastic ? mc->G : ec.G;  // the trial's moduli
   const double tan_phi = kPlastic ? mc->tan_phi : 0.0;
   const double N_phi = kPlastic ? mc->N_phi : 1.0, sqrt_N_phi = kPlastic ? mc->sqrt_N_phi : 1.0;
@@ -227,6 +228,7 @@ void elements_elastic_lanes(int n, const double* __restrict in, double* __restri
     }
     const double vol = det / 6.0;
     bool sl = (in[34 * L + j] == 0.0) | !(vol > 1e-6 * in[33 * L + j]);
+    bool yield_check = false;  // elastic unless the pre-check below cannot tell
     if constexpr (kErode) {
       // The Green strain of the total deformation, as element_kernel.
       double dm[9];
@@ -280,13 +282,13 @@ void elements_elastic_lanes(int n, const double* __restrict in, double* __restri
       const double room_s = (p * (1.0 - N_phi) + 2.0 * C * sqrt_N_phi) * pc_inv_kappa;
       const double room = blend(room_t < room_s, room_t, room_s);
       const bool elastic = (room > 0.0) & ((2.0 / 3.0) * ss < room * room * (1.0 - 1e-10));
-      sl |= !elastic;
+      yield_check = !elastic;
     }
     double pw, dw, fe[12];
     damped_nodal_forces(ec, beta, D, deps, st, vol, g, fe, pw, dw);
     for (int q = 0; q < 12; ++q) out[q * L + j] = fe[q];
     for (int q = 0; q < 6; ++q) out[(12 + q) * L + j] = st[q];
-    out[18 * L + j] = blend(sl, 1.0, 0.0);
+    out[18 * L + j] = blend(sl, 1.0, blend(yield_check, 0.5, 0.0));
     out[19 * L + j] = pw;
     out[20 * L + j] = dw;
   }
@@ -332,7 +334,17 @@ __attribute__((target_clones("avx2", "default"))) void elements_elastic(
     // Back into the elements; the work terms summed in the elements' order.
     for (int j = 0; j < n; ++j) {
       const std::int64_t e = l0 + j;
-      const bool sl = out[18 * L + j] != 0.0;
+      bool sl = out[18 * L + j] != 0.0;
+      if (out[18 * L + j] == 0.5) {
+        // The circle could not tell: the Lode-angle bound, one element at a time (it has a
+        // square root and a division; for every element in the lanes it would cost more than
+        // it saves). Most such elements of the impact zone are in uniaxial compression, where
+        // the circle overstates the deviator's reach 1.6-2x; the bound says elastic for about
+        // 3 in 4 of them (plain-1080's first 20 000 steps), which the lanes have then done.
+        const double st[6] = {out[12 * L + j], out[13 * L + j], out[14 * L + j],
+                              out[15 * L + j], out[16 * L + j], out[17 * L + j]};
+        sl = !mc_elastic_by_lode_bound(*mc, mcs[4 * e], mc->tension_cap(mcs[4 * e], mcs[4 * e + 1]), st);
+      }
       for (int q = 0; q < 12; ++q) f[12 * e + q] = out[q * L + j];
       if (!sl)
         for (int q = 0; q < 6; ++q) sig[6 * e + q] = out[(12 + q) * L + j];

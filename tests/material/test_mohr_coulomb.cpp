@@ -8,6 +8,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -480,6 +481,7 @@ TEST(MohrCoulomb, RandomStatesPrecheckAndReturn) {
   std::uniform_real_distribution<double> U(0, 1);
   std::normal_distribution<double> N;
   int n_elastic = 0, n_skipped = 0, n_skipped2 = 0, n_shear = 0, n_tension = 0, n_corner = 0;
+  int n_lode = 0, n_lode_not_circle = 0, n_circle = 0;
   double worst_fs = 0, worst_ft = 0, worst_cons = 0;
   const int n = 200000;
   for (int k = 0; k < n; ++k) {
@@ -512,6 +514,10 @@ TEST(MohrCoulomb, RandomStatesPrecheckAndReturn) {
     const bool skip2 = !skip1 && mc_elastic_by_invariants(m, C_used, Tc, tr, stress_invariants(tr));
     const bool skip = skip1 || skip2;
     n_skipped2 += skip2;
+    const bool lode = mc_elastic_by_lode_bound(m, C_used, Tc, tr);
+    n_lode += lode;
+    n_lode_not_circle += lode && !skip1;
+    n_circle += skip1;
     const int ma = mc_update(m, sa, a, de, dpa);
     const int mb = mc_update_full(m, sb, b, de, dpb);
     ASSERT_EQ(ma, mb) << k;
@@ -525,6 +531,11 @@ TEST(MohrCoulomb, RandomStatesPrecheckAndReturn) {
     ASSERT_EQ(sa.eps_p, sb.eps_p);
     const Eigen::Vector3d et = eig(tr);
     const MCIndices ix = mc_indices(m, C_used, st.T, et.data());
+    if (lode) {
+      ASSERT_GE(ix.fs, 0) << "the Lode-angle bound skipped a shear-yielding state " << k;
+      ASSERT_LE(ix.ft, 0) << "the Lode-angle bound skipped a tension-yielding state " << k;
+      ASSERT_EQ(ma, kMCElastic);
+    }
     if (skip) {
       ++n_skipped;
       ASSERT_GE(ix.fs, 0) << "pre-check skipped a shear-yielding state " << k;
@@ -558,19 +569,26 @@ TEST(MohrCoulomb, RandomStatesPrecheckAndReturn) {
   }
   EXPECT_GT(n_skipped, n / 5) << "the pre-check should skip many elastic states";
   EXPECT_GT(n_skipped2, n / 100) << "the second pre-check should catch states near the surface";
+  // The Lode-angle bound is the exact test but for its 1.3 % and the margin: of the elastic
+  // states the circle cannot tell, it tells nearly all (the rest lie within ~1 % of the surface).
+  EXPECT_GT(n_lode_not_circle, 0.9 * (n_elastic - n_circle));
+  EXPECT_GT(n_lode, 0.97 * n_elastic);
   EXPECT_GT(n_shear, n / 40);
   EXPECT_GT(n_tension, n / 50);
   EXPECT_LT(worst_fs, 1e-9);
   EXPECT_LT(worst_ft, 1e-9);
   EXPECT_LT(worst_cons, 1e-9);
-  std::printf("random states: %d elastic (%d by the pre-checks, %d of them by the second), "
+  std::printf("random states: %d elastic (%d by the pre-checks, %d of them by the second; "
+              "%d by the Lode-angle bound, %d of them not by the circle), "
               "%d shear (%d at a corner), %d tension; worst |f_s| %.2e, |f_t| %.2e\n",
-              n_elastic, n_skipped, n_skipped2, n_shear, n_corner, n_tension, worst_fs, worst_ft);
+              n_elastic, n_skipped, n_skipped2, n_lode, n_lode_not_circle, n_shear, n_corner, n_tension,
+              worst_fs, worst_ft);
 }
 
 // Trial states within 1e-12 .. 1e-4 of the shear surface, many with two equal principal
-// values (where the trigonometric roots of the second pre-check are least accurate): the
-// pre-checks never change the result, and the mode follows the sign of f_s.
+// values (where the trigonometric roots of the second pre-check are least accurate, and where
+// the Lode-angle bound is tightest, c = +-1): the pre-checks never change the result, the
+// Lode-angle bound never calls a yielding state elastic, and the mode follows the sign of f_s.
 TEST(MohrCoulomb, NearSurfaceStatesPrecheckIsExact) {
   const MohrCoulomb m = table1();
   std::mt19937_64 rng(99);
@@ -602,8 +620,10 @@ TEST(MohrCoulomb, NearSurfaceStatesPrecheckIsExact) {
     std::memcpy(b, a, sizeof a);
     const double z[6] = {0, 0, 0, 0, 0, 0};
     MCState sa = mc_initial_state(m), sb = sa;
+    const bool lode = mc_elastic_by_lode_bound(m, kC, m.tension_cap(kC, kT), a);
     const int ma = mc_update(m, sa, a, z), mb = mc_update_full(m, sb, b, z);
     ASSERT_EQ(ma, mb) << k;
+    if (lode) ASSERT_EQ(mb, kMCElastic) << "the Lode-angle bound skipped a yielding state " << k;
     for (int i = 0; i < 6; ++i) ASSERT_EQ(a[i], b[i]) << k;
     ASSERT_EQ(sa.C, sb.C);
     if (std::fabs(eps) > 1e-9) {  // well above round-off: the mode is the sign of f_s
@@ -613,6 +633,46 @@ TEST(MohrCoulomb, NearSurfaceStatesPrecheckIsExact) {
   }
   EXPECT_GT(n_in, 1000);
   EXPECT_GT(n_out, 1000);
+}
+
+// The tangents of h(c) = cos(acos(c) / 3) bound it from above on all of [-1, 1], by at most
+// the 0.0065 mc_elastic_by_lode_bound states, and touch it at their points.
+TEST(MohrCoulomb, LodeTangentsBoundTheRoots) {
+  const MohrCoulomb m = table1();
+  double worst_above = 0, worst_below = 0;
+  for (int i = 0; i <= 400000; ++i) {
+    const double c = -1.0 + 2.0 * i / 400000.0;
+    const double h = std::cos(std::acos(c) / 3.0);
+    double b = 1e300;
+    for (int k = 0; k < MohrCoulomb::kLodeTangents; ++k) b = std::min(b, m.lode_a[k] + m.lode_b[k] * c);
+    worst_above = std::max(worst_above, b - h);
+    worst_below = std::max(worst_below, h - b);
+  }
+  EXPECT_LT(worst_below, 1e-15) << "a tangent lies below h";
+  EXPECT_LT(worst_above, 0.0066);
+  EXPECT_GT(worst_above, 0.006);  // (the gap at c = -1, where h's slope is unbounded)
+}
+
+// Uniaxial compression, the state of the impact zone: the closed form 2 C sqrt(N_phi) = 51.9 MPa
+// is the strength. The Lode-angle bound calls 98 % of it elastic and 99.9 % not (its 1.3 %),
+// and never 100.1 %; the circle (mc_surely_elastic) cannot tell even at 70 %.
+TEST(MohrCoulomb, LodeBoundInUniaxialCompression) {
+  const MohrCoulomb m = table1();
+  const double fc = 2 * kC * m.sqrt_N_phi, Tc = m.tension_cap(kC, kT);
+  ASSERT_NEAR(fc, 51.9e6, 0.05e6);
+  const Eigen::Matrix3d Q = generic_rotation();
+  auto state = [&](double frac) {
+    const Eigen::Matrix3d S = Q * Eigen::Vector3d(-frac * fc, 0, 0).asDiagonal() * Q.transpose();
+    return std::array<double, 6>{S(0, 0), S(1, 1), S(2, 2), S(0, 1), S(1, 2), S(2, 0)};
+  };
+  EXPECT_TRUE(mc_elastic_by_lode_bound(m, kC, Tc, state(0.98).data()));
+  EXPECT_FALSE(mc_elastic_by_lode_bound(m, kC, Tc, state(0.999).data()));
+  EXPECT_FALSE(mc_elastic_by_lode_bound(m, kC, Tc, state(1.001).data()));
+  EXPECT_FALSE(mc_surely_elastic(m, kC, Tc, state(0.7).data()));
+  // Uniaxial tension at 90 % of T: the bound says elastic (h(1) = 1 is a tangent point).
+  const Eigen::Matrix3d St = Q * Eigen::Vector3d(0.9 * kT, 0, 0).asDiagonal() * Q.transpose();
+  const double t[6] = {St(0, 0), St(1, 1), St(2, 2), St(0, 1), St(1, 2), St(2, 0)};
+  EXPECT_TRUE(mc_elastic_by_lode_bound(m, kC, Tc, t));
 }
 
 }  // namespace
