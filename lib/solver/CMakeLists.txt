@@ -2,6 +2,9 @@
 # at run time where the CPU has it; no FMA contraction (bit-identical to the scalar loop), and
 # sqrt without errno so that it stays a vector instruction.
 target_sources(cdem PRIVATE solver.cpp run.cpp options.cpp fiber_coupling.cpp spring_gather.cpp)
+# solver.cpp: sqrt without errno (errno is never read), so that the spring kernel's closed-crack
+# branch (springs_intact) stays a vector loop: with errno, GCC guards each sqrt with a branch.
+set_source_files_properties(solver.cpp TARGET_DIRECTORY cdem PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=x86-64-v3 CDEM_HAVE_MARCH_X86_64_V3)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CDEM_HAVE_MARCH_X86_64_V3)

@@ -35,11 +35,12 @@ constexpr int kB = 3 * kSpringBlock;  // node pairs per block: the stride of the
 constexpr int kDealt = 4;
 
 /// The semi-spring kernel (semi_spring_step) on a block of np node pairs for the usual cases:
-/// an intact pair that neither breaks nor slips this step, and a broken pair that is open (or
-/// separated for good) and so carries nothing. Straight-line code the compiler vectorises
+/// an intact pair that neither breaks nor slips this step, a broken pair that is open (or
+/// separated for good) and so carries nothing, and a closed crack in contact, sticking or
+/// slipping. Straight-line code the compiler vectorises
 /// across pairs (an AVX2 clone where the CPU has it; no FMA, so every lane does the scalar
 /// kernel's operations in its order and the results are bit-identical to it). Any other pair
-/// (breaking, slipping, or a closed crack in contact) is flagged in slow[] (1.0) with its state
+/// (an intact one breaking or slipping) is flagged in slow[] (1.0) with its state
 /// left untouched, for semi_spring_step itself; an open pair that must now be separated for
 /// good is flagged 2.0 (the caller sets its broken flag); returns how many are flagged (the caller
 /// skips its scan of a block with none). nrm, du: 3 planes of kB (x, y, z of each pair); kc: the
@@ -88,19 +89,30 @@ __attribute__((target_clones("avx2", "default"))) std::int64_t springs_intact(
     const double dn0 = dn_[p], e0 = dsx[p], e1 = dsy[p], e2 = dsz[p];
     const double dnn = dn0 + ddn, e0n = e0 + d0, e1n = e1 + d1, e2n = e2 + d2;
     const bool lost_now = (br == 1.0) & ((dnn < -lost) | (dnn * dnn + e0n * e0n + e1n * e1n + e2n * e2n > lost_far * lost_far));
-    const bool open = broken & !((br == 1.0) & !lost_now & (dnn < 0));
-    const bool sl = !(intact_ok | open);
+    // A closed crack (broken, still paired, dn < 0) is a real surface in contact: the normal
+    // penalty kn (-dn) and Coulomb friction, the shear force scaled back to tan phi F_n where it
+    // slips (semi_spring_step's branch, in its operations; sqrt and division are exact in
+    // every lane). Late in plain-1080 about 6 000 pairs a step, half of them slipping.
+    const bool closed = (br == 1.0) & !lost_now & (dnn < 0);
+    const double fnc = -kn * dnn, capc = fnc * tan_phi, magc = std::sqrt(mag2);
+    const double scale = blend(magc > 0, capc / magc, 0.0);
+    const bool slip = magc > capc;
+    const double fx = blend(closed, fnc, fn);
+    const double h0 = blend(closed & slip, f0 * scale, f0), h1 = blend(closed & slip, f1 * scale, f1),
+                 h2 = blend(closed & slip, f2 * scale, f2);
+    const bool open = broken & !closed;
+    const bool sl = !(intact_ok | open | closed);
     const double kd = kn * ddn;
     const double fd0 = -a_damp * (kd * n0 + ks * d0), fd1 = -a_damp * (kd * n1 + ks * d1),
                  fd2 = -a_damp * (kd * n2 + ks * d2);
-    const double fe0 = fn * n0 + f0, fe1 = fn * n1 + f1, fe2 = fn * n2 + f2;
+    const double fe0 = fx * n0 + h0, fe1 = fx * n1 + h1, fe2 = fx * n2 + h2;
     // slow: 1 for semi_spring_step, 2 for an open pair now separated for good, 0 done.
     slow[p] = blend(sl, 1.0, blend(lost_now, 2.0, 0.0));
     nslow += static_cast<std::int64_t>(sl | lost_now);  // 64-bit: the lanes of the doubles
-    fn_[p] = blend(sl, fn0, blend(open, 0.0, fn));
-    fsx[p] = blend(sl, a0, blend(open, 0.0, f0));
-    fsy[p] = blend(sl, a1, blend(open, 0.0, f1));
-    fsz[p] = blend(sl, a2, blend(open, 0.0, f2));
+    fn_[p] = blend(sl, fn0, blend(open, 0.0, fx));
+    fsx[p] = blend(sl, a0, blend(open, 0.0, h0));
+    fsy[p] = blend(sl, a1, blend(open, 0.0, h1));
+    fsz[p] = blend(sl, a2, blend(open, 0.0, h2));
     dn_[p] = blend(sl, dn0, dnn);
     dsx[p] = blend(sl, e0, e0n);
     dsy[p] = blend(sl, e1, e1n);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "model/model.hpp"
 #include "solver/solver.hpp"
@@ -37,14 +38,23 @@ TEST(VectorKernels, BitIdenticalToTheScalarLaw) {
   RunParams ps = pv;
   ps.scalar_kernels = true;
   Solver sv(m, pv), ss(m, ps);
-  std::int64_t max_closed = 0;
+  std::int64_t max_closed = 0, max_slipping = 0;
+  const double tan_phi = std::tan(m.concrete.friction_deg * M_PI / 180.0);
   for (int k = 0; k < 3000; ++k) {
     sv.step();
     ss.step();
     const SolverState& a = sv.state();
-    std::int64_t closed = 0;
-    for (std::size_t p = 0; p < a.sp_broken.size(); ++p) closed += a.sp_broken[p] == 1 && a.sp_dn[p] < 0;
+    std::int64_t closed = 0, slipping = 0;
+    const std::size_t npr = a.sp_broken.size();
+    for (std::size_t p = 0; p < npr; ++p) {
+      if (!(a.sp_broken[p] == 1 && a.sp_dn[p] < 0)) continue;
+      ++closed;
+      // Slipping: the shear force held at the friction limit tan phi F_n.
+      const double fs = std::hypot(a.sp_fs[p], a.sp_fs[npr + p], a.sp_fs[2 * npr + p]);
+      slipping += a.sp_fn[p] > 0 && fs >= a.sp_fn[p] * tan_phi * (1 - 1e-12);
+    }
     max_closed = std::max(max_closed, closed);
+    max_slipping = std::max(max_slipping, slipping);
   }
   const SolverState& a = sv.state();
   const SolverState& b = ss.state();
@@ -57,6 +67,7 @@ TEST(VectorKernels, BitIdenticalToTheScalarLaw) {
   EXPECT_GT(count_if_eq<std::uint8_t>(a.sp_broken, 1), 0) << "no broken pair";
   EXPECT_GT(count_if_eq<std::uint8_t>(a.sp_broken, 2), 0) << "no pair separated for good";
   EXPECT_GT(max_closed, 0) << "no closed crack";
+  EXPECT_GT(max_slipping, 0) << "no closed crack slipping";
   // Bit for bit (EXPECT_EQ on the vectors: exact equality of every double).
   EXPECT_EQ(a.u, b.u);
   EXPECT_EQ(a.v, b.v);
