@@ -34,34 +34,23 @@ constexpr int kB = 3 * kSpringBlock;  // node pairs per block: the stride of the
 // of 10-12 alternating rounds (session 7, bench/changes.md).
 constexpr int kDealt = 4;
 
-/// The semi-spring kernel (semi_spring_step) on a block of np node pairs for the usual cases:
-/// an intact pair that neither breaks nor slips this step, a broken pair that is open (or
-/// separated for good) and so carries nothing, and a closed crack in contact, sticking or
-/// slipping. Straight-line code the compiler vectorises
-/// across pairs (an AVX2 clone where the CPU has it; no FMA, so every lane does the scalar
-/// kernel's operations in its order and the results are bit-identical to it). Any other pair
-/// (an intact one breaking or slipping) is flagged in slow[] (1.0) with its state
-/// left untouched, for semi_spring_step itself; an open pair that must now be separated for
-/// good is flagged 2.0 (the caller sets its broken flag); returns how many are flagged (the caller
-/// skips its scan of a block with none). nrm, du: 3 planes of kB (x, y, z of each pair); kc: the
-/// pairs' constants (Solver::pair_const_ from the block's first pair), 5 planes kcs apart, kn,
-/// ks, T A, C A and the separation distance lost_far; brk: the broken
-/// flag (0, 1, 2) as a double; lost: the closing beyond which a broken pair separates (SpringConsts);
-/// fn, fs (x, y, z planes), dn, ds (x, y, z): the pairs' state (SolverState); fo (x, y, z, 0 per
-/// pair): the force on b, out (only for pairs not flagged 1); w: the spring and damping work of the pairs
-/// done here, added. Every array is doubles read with unit stride and every select is a blend
-/// (core/blend.hpp): the loop vectorises 4 wide with AVX2 (a byte array in it would make GCC
-/// take 32 pairs at once and spill).
-__attribute__((target_clones("avx2", "default"))) std::int64_t springs_intact(
+/// springs_intact's loop; kClosed: the block has broken pairs, which may be closed cracks (the
+/// closed-crack branch has a square root and a division per lane, which a block of intact pairs,
+/// most of them at the start and away from the impact, would pay for nothing: 1.10 of the time
+/// on the intact plain-1080, paired).
+template <bool kClosed>
+#if defined(__GNUC__)
+inline __attribute__((always_inline))
+#else
+inline
+#endif
+std::int64_t springs_lanes(
     int np, const double* __restrict nrm, const double* __restrict du, const double* __restrict kc,
     std::int64_t kcs, const double* __restrict brk, double tan_phi, double a_damp, bool breakable, double lost,
     double* __restrict fn_, double* __restrict fsx,
     double* __restrict fsy, double* __restrict fsz, double* __restrict dn_, double* __restrict dsx,
     double* __restrict dsy, double* __restrict dsz, double* __restrict slow, double* __restrict fo,
-    double* __restrict w) {
-  // No `omp simd`: GCC sizes an omp simd loop for the translation unit's default ISA (2 doubles),
-  // not for the AVX2 clone. The work terms go into per-pair buffers and are summed afterwards.
-  double wsb[kB], wdb[kB];
+    double* __restrict wsb, double* __restrict wdb) {
   std::int64_t nslow = 0;
   for (int p = 0; p < np; ++p) {
     const double n0 = nrm[p], n1 = nrm[p + kB], n2 = nrm[p + 2 * kB];
@@ -93,7 +82,7 @@ __attribute__((target_clones("avx2", "default"))) std::int64_t springs_intact(
     // penalty kn (-dn) and Coulomb friction, the shear force scaled back to tan phi F_n where it
     // slips (semi_spring_step's branch, in its operations; sqrt and division are exact in
     // every lane). Late in plain-1080 about 6 000 pairs a step, half of them slipping.
-    const bool closed = (br == 1.0) & !lost_now & (dnn < 0);
+    const bool closed = kClosed & (br == 1.0) & !lost_now & (dnn < 0);
     const double fnc = -kn * dnn, capc = fnc * tan_phi, magc = std::sqrt(mag2);
     const double scale = blend(magc > 0, capc / magc, 0.0);
     const bool slip = magc > capc;
@@ -125,6 +114,46 @@ __attribute__((target_clones("avx2", "default"))) std::int64_t springs_intact(
     wsb[p] = blend(sl | open, 0.0, -(fe0 * u0 + fe1 * u1 + fe2 * u2));
     wdb[p] = blend(sl | open, 0.0, -(fd0 * u0 + fd1 * u1 + fd2 * u2));
   }
+  return nslow;
+}
+
+/// The semi-spring kernel (semi_spring_step) on a block of np node pairs for the usual cases:
+/// an intact pair that neither breaks nor slips this step, a broken pair that is open (or
+/// separated for good) and so carries nothing, and a closed crack in contact, sticking or
+/// slipping. Straight-line code the compiler vectorises
+/// across pairs (an AVX2 clone where the CPU has it; no FMA, so every lane does the scalar
+/// kernel's operations in its order and the results are bit-identical to it). Any other pair
+/// (an intact one breaking or slipping) is flagged in slow[] (1.0) with its state
+/// left untouched, for semi_spring_step itself; an open pair that must now be separated for
+/// good is flagged 2.0 (the caller sets its broken flag); returns how many are flagged (the caller
+/// skips its scan of a block with none). nrm, du: 3 planes of kB (x, y, z of each pair); kc: the
+/// pairs' constants (Solver::pair_const_ from the block's first pair), 5 planes kcs apart, kn,
+/// ks, T A, C A and the separation distance lost_far; brk: the broken
+/// flag (0, 1, 2) as a double; lost: the closing beyond which a broken pair separates (SpringConsts);
+/// fn, fs (x, y, z planes), dn, ds (x, y, z): the pairs' state (SolverState); fo (x, y, z, 0 per
+/// pair): the force on b, out (only for pairs not flagged 1); w: the spring and damping work of the pairs
+/// done here, added. Every array is doubles read with unit stride and every select is a blend
+/// (core/blend.hpp): the loop vectorises 4 wide with AVX2 (a byte array in it would make GCC
+/// take 32 pairs at once and spill).
+__attribute__((target_clones("avx2", "default"))) std::int64_t springs_intact(
+    int np, const double* __restrict nrm, const double* __restrict du, const double* __restrict kc,
+    std::int64_t kcs, const double* __restrict brk, double tan_phi, double a_damp, bool breakable, double lost,
+    double* __restrict fn_, double* __restrict fsx,
+    double* __restrict fsy, double* __restrict fsz, double* __restrict dn_, double* __restrict dsx,
+    double* __restrict dsy, double* __restrict dsz, double* __restrict slow, double* __restrict fo,
+    double* __restrict w) {
+  // No `omp simd`: GCC sizes an omp simd loop for the translation unit's default ISA (2 doubles),
+  // not for the AVX2 clone. The work terms go into per-pair buffers and are summed afterwards.
+  double wsb[kB], wdb[kB];
+  std::int64_t nslow = 0;
+  bool any_broken = false;
+  for (int p = 0; p < np; ++p) any_broken |= brk[p] != 0.0;
+  if (any_broken)
+    nslow = springs_lanes<true>(np, nrm, du, kc, kcs, brk, tan_phi, a_damp, breakable, lost, fn_, fsx, fsy, fsz, dn_,
+                                dsx, dsy, dsz, slow, fo, wsb, wdb);
+  else
+    nslow = springs_lanes<false>(np, nrm, du, kc, kcs, brk, tan_phi, a_damp, breakable, lost, fn_, fsx, fsy, fsz, dn_,
+                                 dsx, dsy, dsz, slow, fo, wsb, wdb);
   // The work terms in 4 partial sums (lane p mod 4), combined at the end. One chain in the pairs'
   // order, 384 dependent adds a block, was 10 % of this kernel's time (perf, session 8). The sum
   // regroups, so the history's work terms move in their last bits; no state depends on them.
