@@ -216,6 +216,7 @@ void write_run(const std::string& path, const Model& model, const Solver& s, con
   f.set_attr("/summary", "resumed_at_step", sum.resumed_at_step);
   f.set_attr("/summary", "grind_ns_per_element_step", sum.grind_ns);
   f.set_attr("/summary", "grind_phases_ns", sum.phases);
+  f.set_attr("/summary", "scalar_paths_per_step", sum.scalar_paths);
   f.set_attr("/summary", "threads", static_cast<std::int64_t>(omp_get_max_threads()));
   f.set_attr("/summary", "beta", p.beta);
   f.set_attr("/summary", "erosion_strain", p.erosion_strain);
@@ -326,6 +327,14 @@ RunSummary run_model(const Model& model, const RunParams& params, const std::str
                     esteps > 0 ? 1e9 * solver.phase_seconds()[ph] / esteps : 0.0);
       sum.phases += buf;
     }
+  }
+  {
+    const double ns = static_cast<double>(st.step - step0);
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "elements=%.1f pairs=%.1f",
+                  ns > 0 ? static_cast<double>(solver.scalar_counts()[0]) / ns : 0.0,
+                  ns > 0 ? static_cast<double>(solver.scalar_counts()[1]) / ns : 0.0);
+    sum.scalar_paths = buf;
   }
   sum.broken_springs = solver.broken_springs();
   sum.crack_faces = solver.crack_faces();

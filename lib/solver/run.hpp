@@ -20,6 +20,9 @@ struct RunSummary {
   std::string stop_reason;
   std::int64_t broken_springs = 0, crack_faces = 0, eroded = 0;
   std::string phases;            ///< ns per element-step of each phase, "name=value ..."
+  /// Per step of this part: concrete elements through element_kernel, node pairs through
+  /// semi_spring_step (Solver::scalar_counts), "elements=value pairs=value".
+  std::string scalar_paths;
 };
 
 /// Runs the model and writes out_path (atomically). With resume, continues from the checkpoint

@@ -725,7 +725,8 @@ void Solver::element_forces() {
   const bool plastic = p_.plastic;
   const ElasticConsts ec{K_c_, G_c_}, ep{K_p_, G_p_};
   const std::int64_t nblocks = (nce + kElemBlock - 1) / kElemBlock;
-#pragma omp parallel reduction(+ : w_elem, w_damp) reduction(max : bad) reduction(|| : newly_eroded)
+  std::int64_t n_scalar = 0;
+#pragma omp parallel reduction(+ : w_elem, w_damp, n_scalar) reduction(max : bad) reduction(|| : newly_eroded)
   {
     std::uint8_t slow[kElemBlock];
     // Blocks dealt round-robin, kDealt at a time: the impact zone (yielding elements, broken
@@ -749,6 +750,7 @@ void Solver::element_forces() {
           for (int q = 0; q < 12; ++q) fe[q] = 0.0;
           continue;
         }
+        ++n_scalar;
         ElementResult r = element_kernel(x0 + 12 * e, u + 12 * e, v + 12 * e, nullptr, dt, beta,
                                          &elem_dm0inv_[9 * e], elem_v0_[e], erode, &s_.sig[6 * e],
                                          plastic ? &mc_ : nullptr, plastic ? &s_.mc[4 * e] : nullptr,
@@ -794,6 +796,7 @@ void Solver::element_forces() {
     w_damp += r.damping_work;
   }
   work_local_[kWorkElem] += w_elem;
+  scalar_counts_[0] += n_scalar;
   work_local_[kWorkDamp] += w_damp;
 }
 
@@ -849,7 +852,8 @@ void Solver::spring_forces() {
   const std::int64_t npr = 3 * nvs;  // the planes' length
   const std::int64_t nblocks = (nvs + kSpringBlock - 1) / kSpringBlock;
   double w_spring = 0, w_damp = 0;
-#pragma omp parallel reduction(+ : w_spring, w_damp)
+  std::int64_t n_scalar = 0;
+#pragma omp parallel reduction(+ : w_spring, w_damp, n_scalar)
   {
     // Per-block buffers of the pairs' normals, relative increments, constants and forces.
     double nrm[9 * kSpringBlock], dub[9 * kSpringBlock], brk[3 * kSpringBlock], slow[3 * kSpringBlock];
@@ -892,6 +896,7 @@ void Solver::spring_forces() {
         double fsq[3] = {sfs[p], sfs[npr + p], sfs[2 * npr + p]};
         double dsq[3] = {sds[p], sds[npr + p], sds[2 * npr + p]};
         double fq[3];
+        ++n_scalar;
         const SpringWork sw = semi_spring_step(sc, nq, dq, dt, sfn[p], fsq, sdn[p], dsq, sbr[p], fq);
         for (int i = 0; i < 3; ++i) {
           sfs[i * npr + p] = fsq[i];
@@ -905,6 +910,7 @@ void Solver::spring_forces() {
   }
   work_local_[kWorkSpring] += w_spring;
   work_local_[kWorkDamp] += w_damp;
+  scalar_counts_[1] += n_scalar;
   // Gather per node: the forces of its (at most) 3 pairs in the pairs' order, +F on side b and
   // -F on side a (negation is exact); an unused entry points at the zero pair after the last
   // (solver/spring_gather.hpp).

@@ -92,6 +92,13 @@ class Solver {
 
   enum Work { kWorkElem, kWorkDamp, kWorkSpring, kWorkContact, kWorkFriction, kWorkFiber, kWorkCount };
 
+  /// How often step() took the scalar paths since this solver was made (not checkpointed): [0]
+  /// concrete elements through element_kernel (yielding, or too close to yield for the vector
+  /// pass's pre-checks; eroding or inverted), [1] node pairs through semi_spring_step
+  /// (intact pairs breaking or slipping). The vector passes do the rest; these are the numbers
+  /// to watch when the run is slower than the bench (bench/changes.md, session 9).
+  const std::array<std::int64_t, 2>& scalar_counts() const { return scalar_counts_; }
+
  private:
   void element_forces();
   void spring_forces();
@@ -137,6 +144,7 @@ class Solver {
   std::vector<std::int32_t> elem_vs_start_, elem_vs_;  ///< element -> virtual surfaces / symmetry faces
   std::vector<std::uint8_t> eroded_done_;
   std::vector<double> work_local_;    ///< per-thread partial work terms
+  std::array<std::int64_t, 2> scalar_counts_{};  ///< scalar_counts()
   std::vector<double> x_;             ///< 3 per node: current positions
   double K_c_, G_c_, K_p_, G_p_;
   MohrCoulomb mc_;

@@ -68,6 +68,17 @@ TEST(VectorKernels, BitIdenticalToTheScalarLaw) {
   EXPECT_GT(count_if_eq<std::uint8_t>(a.sp_broken, 2), 0) << "no pair separated for good";
   EXPECT_GT(max_closed, 0) << "no closed crack";
   EXPECT_GT(max_slipping, 0) << "no closed crack slipping";
+  // The counts of the scalar paths (Solver::scalar_counts): the vector run took them (this run
+  // yields everywhere), and less often than the scalar run, which sends every alive element and
+  // every node pair through them: each pair once a step, each element at most once.
+  const std::int64_t nce = static_cast<std::int64_t>(m.num_concrete_elems);
+  EXPECT_GT(sv.scalar_counts()[0], 0);
+  EXPECT_GT(sv.scalar_counts()[1], 0);
+  EXPECT_LT(sv.scalar_counts()[0], ss.scalar_counts()[0]);
+  EXPECT_LT(sv.scalar_counts()[1], ss.scalar_counts()[1]);
+  EXPECT_LE(ss.scalar_counts()[0], 3000 * nce);
+  EXPECT_GT(ss.scalar_counts()[0], 3000 * (nce - count_if_eq<std::uint8_t>(a.alive, 0)));
+  EXPECT_EQ(ss.scalar_counts()[1], 3000 * static_cast<std::int64_t>(a.sp_broken.size()));
   // Bit for bit (EXPECT_EQ on the vectors: exact equality of every double).
   EXPECT_EQ(a.u, b.u);
   EXPECT_EQ(a.v, b.v);
