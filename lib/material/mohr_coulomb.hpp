@@ -65,7 +65,7 @@ struct MohrCoulomb {
   double pc_inv_kappa = 0;  ///< 1 / sqrt(N_phi^2 + N_phi + 1), the elastic pre-check's bound
   /// Tangents of h(c) = cos(acos(c) / 3) on [-1, 1], h(c) <= lode_a[k] + lode_b[k] c for every
   /// k (h is concave): the Lode-angle bound of mc_elastic_by_lode_bound. Not material constants,
-  /// but kept with them to reach the vectorised element pass in one pointer.
+  /// but kept with them: every caller of the bound has the law at hand.
   static constexpr int kLodeTangents = 8;
   double lode_a[kLodeTangents] = {}, lode_b[kLodeTangents] = {};
   /// Off (default): FLAC3D's single-plane shear return, as the paper. On: where that return
@@ -239,8 +239,9 @@ inline bool mc_surely_elastic(const MohrCoulomb& m, double C, double Tc, const d
 }
 
 /// A sufficient test that the trial stress is elastic, between mc_surely_elastic and
-/// mc_elastic_by_invariants: no trigonometry and no branch, so that the vectorised element pass
-/// runs it in lanes. The extreme principal values are p + 2 r h(c) and p - 2 r h(-c), r =
+/// mc_elastic_by_invariants: no trigonometry and no branch, cheap enough for every element the
+/// first one cannot tell (the solver's element pass runs it in its write-back, one element at a
+/// time; in the vector lanes for every element it cost more than it saved). The extreme principal values are p + 2 r h(c) and p - 2 r h(-c), r =
 /// sqrt(J2 / 3), c = J3 / (2 r^3) = cos(3 theta), h(c) = cos(acos(c) / 3) (principal.hpp);
 /// h is concave on [-1, 1], so the smallest of its tangents (MohrCoulomb::lode_a, lode_b) is an
 /// upper bound, above it by at most 0.0065 (at c = -1, where h's slope is unbounded).
