@@ -34,7 +34,7 @@ constexpr int kB = 3 * kSpringBlock;  // node pairs per block: the stride of the
 // of 10-12 alternating rounds (session 7, bench/changes.md).
 constexpr int kDealt = 4;
 
-/// springs_intact's loop; kClosed: the block has broken pairs, which may be closed cracks (the
+/// springs_intact's loop; kClosed: the block has broken pairs still paired, which may be closed cracks (the
 /// closed-crack branch has a square root and a division per lane, which a block of intact pairs,
 /// most of them at the start and away from the impact, would pay for nothing: 1.10 of the time
 /// on the intact plain-1080, paired).
@@ -145,14 +145,14 @@ __attribute__((target_clones("avx2", "default"))) std::int64_t springs_intact(
   // No `omp simd`: GCC sizes an omp simd loop for the translation unit's default ISA (2 doubles),
   // not for the AVX2 clone. The work terms go into per-pair buffers and are summed afterwards.
   double wsb[kB], wdb[kB];
-  std::int64_t nslow = 0;
-  bool any_broken = false;
-  for (int p = 0; p < np; ++p) any_broken |= brk[p] != 0.0;
-  if (any_broken)
-    nslow = springs_lanes<true>(np, nrm, du, kc, kcs, brk, tan_phi, a_damp, breakable, lost, fn_, fsx, fsy, fsz, dn_,
-                                dsx, dsy, dsz, slow, fo, wsb, wdb);
-  else
-    nslow = springs_lanes<false>(np, nrm, du, kc, kcs, brk, tan_phi, a_damp, breakable, lost, fn_, fsx, fsy, fsz, dn_,
+  // Only a pair broken but still paired (flag 1) can be a closed crack.
+  bool any_paired_broken = false;
+  for (int p = 0; p < np; ++p) any_paired_broken |= brk[p] == 1.0;
+  const std::int64_t nslow =
+      any_paired_broken
+          ? springs_lanes<true>(np, nrm, du, kc, kcs, brk, tan_phi, a_damp, breakable, lost, fn_, fsx, fsy, fsz, dn_,
+                                dsx, dsy, dsz, slow, fo, wsb, wdb)
+          : springs_lanes<false>(np, nrm, du, kc, kcs, brk, tan_phi, a_damp, breakable, lost, fn_, fsx, fsy, fsz, dn_,
                                  dsx, dsy, dsz, slow, fo, wsb, wdb);
   // The work terms in 4 partial sums (lane p mod 4), combined at the end. One chain in the pairs'
   // order, 384 dependent adds a block, was 10 % of this kernel's time (perf, session 8). The sum
