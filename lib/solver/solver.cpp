@@ -106,10 +106,9 @@ std::int64_t springs_lanes(
     dsx[p] = blend(sl, e0, e0n);
     dsy[p] = blend(sl, e1, e1n);
     dsz[p] = blend(sl, e2, e2n);
-    fo[4 * p] = blend(open, 0.0, fe0 + fd0);
-    fo[4 * p + 1] = blend(open, 0.0, fe1 + fd1);
-    fo[4 * p + 2] = blend(open, 0.0, fe2 + fd2);
-    fo[4 * p + 3] = 0.0;
+    fo[3 * p] = blend(open, 0.0, fe0 + fd0);
+    fo[3 * p + 1] = blend(open, 0.0, fe1 + fd1);
+    fo[3 * p + 2] = blend(open, 0.0, fe2 + fd2);
     // An open pair's work is exactly +0 in semi_spring_step (fe = +0): adding 0.0 here is the same.
     wsb[p] = blend(sl | open, 0.0, -(fe0 * u0 + fe1 * u1 + fe2 * u2));
     wdb[p] = blend(sl | open, 0.0, -(fd0 * u0 + fd1 * u1 + fd2 * u2));
@@ -130,9 +129,10 @@ std::int64_t springs_lanes(
 /// pairs' constants (Solver::pair_const_ from the block's first pair), 5 planes kcs apart, kn,
 /// ks, T A, C A and the separation distance lost_far; brk: the broken
 /// flag (0, 1, 2) as a double; lost: the closing beyond which a broken pair separates (SpringConsts);
-/// fn, fs (x, y, z planes), dn, ds (x, y, z): the pairs' state (SolverState); fo (x, y, z, 0 per
+/// fn, fs (x, y, z planes), dn, ds (x, y, z): the pairs' state (SolverState); fo (x, y, z per
 /// pair): the force on b, out (only for pairs not flagged 1); w: the spring and damping work of the pairs
-/// done here, added. Every array is doubles read with unit stride and every select is a blend
+/// done here, added; any_paired_broken: some pair of the block has flag 1 (only then can one be a
+/// closed crack, and only then do the lanes have the closed-crack branch). Every array is doubles read with unit stride and every select is a blend
 /// (core/blend.hpp): the loop vectorises 4 wide with AVX2 (a byte array in it would make GCC
 /// take 32 pairs at once and spill).
 __attribute__((target_clones("avx2", "default"))) std::int64_t springs_intact(
@@ -141,13 +141,10 @@ __attribute__((target_clones("avx2", "default"))) std::int64_t springs_intact(
     double* __restrict fn_, double* __restrict fsx,
     double* __restrict fsy, double* __restrict fsz, double* __restrict dn_, double* __restrict dsx,
     double* __restrict dsy, double* __restrict dsz, double* __restrict slow, double* __restrict fo,
-    double* __restrict w) {
+    double* __restrict w, bool any_paired_broken) {
   // No `omp simd`: GCC sizes an omp simd loop for the translation unit's default ISA (2 doubles),
   // not for the AVX2 clone. The work terms go into per-pair buffers and are summed afterwards.
   double wsb[kB], wdb[kB];
-  // Only a pair broken but still paired (flag 1) can be a closed crack.
-  bool any_paired_broken = false;
-  for (int p = 0; p < np; ++p) any_paired_broken |= brk[p] == 1.0;
   const std::int64_t nslow =
       any_paired_broken
           ? springs_lanes<true>(np, nrm, du, kc, kcs, brk, tan_phi, a_damp, breakable, lost, fn_, fsx, fsy, fsz, dn_,
@@ -514,7 +511,9 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
                              " is not a concrete node on at most 3 virtual surfaces");
           node_pairs_[3 * nd + fill[nd]++] = static_cast<std::int32_t>(2 * (3 * s + k) + side);
         }
-    sp_force_.assign(4 * (3 * nvs + 1), 0.0);  // x, y, z, 0 per pair; the last pair a zero
+    // x, y, z per pair, then the zero pair, and one more zero: the node gather's AVX2 copy loads 4
+    // doubles at a pair (lane 3, the next pair's x, is not used).
+    sp_force_.assign(3 * (3 * nvs + 1) + 1, 0.0);
   }
   // Element -> its virtual surfaces (code s) and symmetry faces (code -1 - f), for erosion.
   {
@@ -875,7 +874,11 @@ void Solver::spring_forces() {
       else
         nslow = springs_intact(np, nrm, dub, pc + p0, npr, brk, tan_phi, a_damp, breakable, lost_close, sfn + p0, sfs + p0,
                        sfs + npr + p0, sfs + 2 * npr + p0, sdn + p0, sds + p0, sds + npr + p0,
-                       sds + 2 * npr + p0, slow, pf + 4 * p0, w);
+                       sds + 2 * npr + p0, slow, pf + 3 * p0, w,
+                       // Only a pair broken but still paired (flag 1) can be a closed crack. memchr
+                       // scans the block's flag bytes many at a time; the scalar scan of the
+                       // doubles it replaces was 8 % of springs_intact's samples (perf).
+                       std::memchr(sbr + p0, 1, static_cast<std::size_t>(np)) != nullptr);
       w_spring += w[0];
       w_damp += w[1];
       // The rest (broken, breaking or slipping pairs) through the full kernel; most blocks have
@@ -901,7 +904,7 @@ void Solver::spring_forces() {
         for (int i = 0; i < 3; ++i) {
           sfs[i * npr + p] = fsq[i];
           sds[i * npr + p] = dsq[i];
-          pf[4 * p + i] = fq[i];
+          pf[3 * p + i] = fq[i];
         }
         w_spring += sw.work;
         w_damp += sw.damping_work;

@@ -132,9 +132,10 @@ class Solver {
   /// The spring constants of each node pair, as 5 planes of the pairs: kn, ks, T A/3, C A/3 and
   /// the separation distance of a broken pair (SpringConsts).
   std::vector<double> pair_const_;
-  /// Spring forces of this step: the force on side b of each node pair (a gets -F), x, y, z, 0
-  /// per pair (the per-node gather reads a pair's force with one load, from one cache line), for
-  /// pairs + 1: the last pair is a zero. Each pair writes only its own entries: no races.
+  /// Spring forces of this step: the force on side b of each node pair (a gets -F), x, y, z per
+  /// pair, for pairs + 1 (the last pair is a zero) and one more zero (the per-node gather's AVX2
+  /// copy reads a pair's force with one 4-double load). Each pair writes only its own entries: no
+  /// races. (x, y, z, 0 per pair, aligned, was 8 B a pair more to write and read back.)
   std::vector<double> sp_force_;
   /// 3 per concrete node: its node pairs as 2 p + side (side 1: b), in the pairs' order; a block
   /// node lies on at most 3 faces of its block, so on at most 3 pairs. Unused: the last (zero) pair.

@@ -80,7 +80,7 @@ void spring_node_gather(std::int64_t i0, std::int64_t i1, const std::int32_t* no
     double a0 = 0, a1 = 0, a2 = 0;
     for (int k = 0; k < 3; ++k) {
       const std::int32_t c = node_pairs[3 * i + k];
-      const double* q = pair_force + 4 * static_cast<std::int64_t>(c >> 1);
+      const double* q = pair_force + 3 * static_cast<std::int64_t>(c >> 1);
       const bool b = c & 1;
       // Branch-free: side a or b is as good as random from node to node (core/blend.hpp).
       a0 += negate_unless(b, q[0]);

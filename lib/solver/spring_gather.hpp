@@ -47,7 +47,8 @@ void spring_gather(const SpringGatherIn& in, const SpringGatherOut& out, bool ve
 /// The semi-springs' forces into the block nodes i0 .. i1 - 1 (the second half of the spring
 /// loop): f_i += the sum of its pairs' forces, in the pairs' order from 0, +F where node i is a
 /// pair's side b and -F where it is side a. node_pairs: 3 per node, 2 p + side (an unused entry:
-/// the zero pair after the last); pair_force: x, y, z, 0 per pair (4 doubles: one load each).
+/// the zero pair after the last); pair_force: x, y, z per pair (the AVX2 copy loads 4 doubles
+/// at 3 p: the array holds one double after the last pair).
 /// vec: the AVX2 copy may be used (same operations per component, the same bits).
 void spring_node_gather(std::int64_t i0, std::int64_t i1, const std::int32_t* node_pairs, const double* pair_force,
                         double* f, bool vec);

@@ -115,7 +115,7 @@ void spring_node_gather(std::int64_t i0, std::int64_t i1, const std::int32_t* no
       const std::int32_t c = node_pairs[3 * i + k];
       const long long flip = static_cast<long long>(static_cast<unsigned long long>(~c & 1) << 63);
       const v4i m = {flip, flip, flip, flip};
-      acc += (v4d)((v4i)load(pair_force + 4 * static_cast<std::int64_t>(c >> 1)) ^ m);
+      acc += (v4d)((v4i)load(pair_force + 3 * static_cast<std::int64_t>(c >> 1)) ^ m);  // lane 3 unused
     }
     f[3 * i] += acc[0];
     f[3 * i + 1] += acc[1];

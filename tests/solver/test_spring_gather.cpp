@@ -102,7 +102,7 @@ TEST(SpringGather, VectorCopyIsTheScalarLoopBitForBit) {
 TEST(SpringNodeGather, SignsAndOrderOfTheSum) {
   // Pairs 0, 1, 2 and the zero pair 3. Node 0: side b of pair 0, side a of pair 1, unused slot;
   // node 1: side a of pairs 0 and 2, side b of pair 1.
-  const std::vector<double> pf = {1.0, -2.0, 0.5, 0.0, 4.0, 8.0, -16.0, 0.0, 1e-20, 3.0, -0.0, 0.0, 0, 0, 0, 0};
+  const std::vector<double> pf = {1.0, -2.0, 0.5, 4.0, 8.0, -16.0, 1e-20, 3.0, -0.0, 0, 0, 0, 0};
   const std::vector<std::int32_t> np = {2 * 0 + 1, 2 * 1 + 0, 2 * 3 + 1, 2 * 0 + 0, 2 * 1 + 1, 2 * 2 + 0};
   for (const bool vec : {false, true}) {
     std::vector<double> f = {10.0, 20.0, 30.0, 0.0, 0.0, 0.0};
@@ -121,10 +121,10 @@ TEST(SpringNodeGather, VectorCopyIsTheScalarLoopBitForBit) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   const int npairs = 300, nn = 500;
-  std::vector<double> pf(4 * (npairs + 1), 0.0);
+  std::vector<double> pf(3 * (npairs + 1) + 1, 0.0);  // the layout of Solver::sp_force_
   for (int p = 0; p < npairs; ++p)
-    for (int d = 0; d < 3; ++d) pf[4 * p + d] = std::ldexp(U(rng), static_cast<int>(rng() % 40) - 20);
-  pf[4 * 7] = -0.0;  // a signed zero
+    for (int d = 0; d < 3; ++d) pf[3 * p + d] = std::ldexp(U(rng), static_cast<int>(rng() % 40) - 20);
+  pf[3 * 7] = -0.0;  // a signed zero
   std::vector<std::int32_t> np(3 * nn);
   for (auto& c : np) c = static_cast<std::int32_t>(rng() % (2 * (npairs + 1)));
   std::vector<double> fa(3 * nn), fb;
