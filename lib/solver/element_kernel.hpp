@@ -103,6 +103,27 @@ __attribute__((always_inline)) inline void damped_nodal_forces(
   }
 }
 
+/// The squared Frobenius norm of the Green strain E = (F^T F - I) / 2 of the total deformation
+/// F = Dm Dm0^-1 of the tetrahedron X (Dm: its edges from X[0], as columns), the measure of the
+/// erosion test (element_kernel; the vector pass's exact test where its pre-check cannot tell).
+inline double green_strain_norm2(const double X[4][3], const double* dm0inv) {
+  double F[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      double s = 0;
+      for (int c = 0; c < 3; ++c) s += (X[c + 1][i] - X[0][i]) * dm0inv[3 * c + j];
+      F[i][j] = s;
+    }
+  double e2 = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      double c = F[0][i] * F[0][j] + F[1][i] * F[1][j] + F[2][i] * F[2][j];
+      double E = 0.5 * (c - (i == j ? 1.0 : 0.0));
+      e2 += E * E;
+    }
+  return e2;
+}
+
 /// x0, u, v: 12 values (4 nodes x 3) of the element's nodes; dm0inv: the inverse of the initial
 /// edge matrix (9, row-major); erode: the total-strain norm beyond which the element is eroded
 /// (0: never, an inverted element is then an error); sig: 6 stress components (in/out);
@@ -125,21 +146,7 @@ inline ElementResult element_kernel(const double* x0, const double* u, const dou
     // Total deformation gradient F = Dm Dm0^-1 and the Green strain E = (F^T F - I) / 2: an
     // element strained beyond `erode` (Frobenius norm of E) is eroded, as the CDEM software's
     // own penetration example does (practice.md); its nodes keep their mass.
-    double F[3][3];
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        double s = 0;
-        for (int c = 0; c < 3; ++c) s += (X[c + 1][i] - X[0][i]) * dm0inv[3 * c + j];
-        F[i][j] = s;
-      }
-    double e2 = 0;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        double c = F[0][i] * F[0][j] + F[1][i] * F[1][j] + F[2][i] * F[2][j];
-        double E = 0.5 * (c - (i == j ? 1.0 : 0.0));
-        e2 += E * E;
-      }
-    if (e2 > erode * erode) {
+    if (green_strain_norm2(X, dm0inv) > erode * erode) {
       r.status = ElementResult::kEroded;
       return r;
     }

@@ -11,6 +11,7 @@
 #include "core/blend.hpp"
 #include "core/error.hpp"
 #include "solver/element_kernel.hpp"
+#include "solver/erosion_bound.hpp"
 #include "interface/semi_spring.hpp"
 #include "solver/spring_gather.hpp"
 
@@ -213,10 +214,10 @@ constexpr int kElemBlock = 64;
 constexpr int kElemLanes = 32;
 
 /// element_kernel on a block of concrete elements e0 .. e1 - 1 for the usual case: an element
-/// alive, not inverted, not eroded and whose trial stress mc_surely_elastic clears (elastic
-/// with the material law of Eq. 7: no principal stresses needed). The elements' data are first
-/// copied into planes (one per component, kElemLanes elements each: x0 + u, v, Dm^-1, V0,
-/// alive, stress, C and T), then a straight-line pass over the lanes that the compiler
+/// alive, not inverted, surely not eroded (erosion_bound.hpp) and whose trial stress
+/// mc_surely_elastic clears (elastic with the material law of Eq. 7: no principal stresses
+/// needed). The elements' data are first copied into planes (one per component, kElemLanes
+/// elements each: x0 + u, v, the erosion pre-check's constants, V0, alive, stress, C and T), then a straight-line pass over the lanes that the compiler
 /// vectorises 4 wide (AVX2 clone where the CPU has it, no FMA: each lane does element_kernel's
 /// operations in its order, so the results are bit-identical to it), then the forces and
 /// stresses are copied back. (Read in place, with a stride of 12, GCC 12 does not vectorise the
@@ -231,12 +232,13 @@ inline __attribute__((always_inline))
 inline
 #endif
 void elements_elastic_lanes(int n, const double* __restrict in, double* __restrict out, double dt,
-                            double beta, double erode, const MohrCoulomb* mc, const ElasticConsts ec) {
+                            double beta, const MohrCoulomb* mc, const ElasticConsts ec) {
   constexpr int L = kElemLanes;
-  // Planes of `in`: 0-11 x0 + u of the 4 nodes, 12-23 v, 24-32 Dm^-1 (row-major), 33 V0,
+  // Planes of `in`: 0-11 x0 + u of the 4 nodes, 12-23 v, 24-30 the erosion pre-check's 1 / |e0|^2
+  // of the 6 edges and thr (erosion_bound.hpp), 33 V0,
   // 34 alive (1 or 0), 35-40 stress, 41 C, 42 T. Of `out`: 0-11 forces, 12-17 the updated
-  // stress, 18 slow (1: dead, eroding or inverted; 0.5: the circle of the elastic pre-check
-  // cannot tell; 0: done), 19 stress work, 20 damping work.
+  // stress, 18 slow (1: dead or inverted; 0.5: the circle of the elastic pre-check
+  // cannot tell; 0: done), 19 stress work, 20 damping work, 21 the erosion pre-check cannot tell (1).
   const double tK = kPlastic ? mc->K : ec.K, tG = kPlastic ? mc->G : ec.G;  // the trial's moduli
   const double tan_phi = kPlastic ? mc->tan_phi : 0.0;
   const double N_phi = kPlastic ? mc->N_phi : 1.0, sqrt_N_phi = kPlastic ? mc->sqrt_N_phi : 1.0;
@@ -267,26 +269,14 @@ void elements_elastic_lanes(int n, const double* __restrict in, double* __restri
     const double vol = det / 6.0;
     bool sl = (in[34 * L + j] == 0.0) | !(vol > 1e-6 * in[33 * L + j]);
     bool yield_check = false;  // elastic unless the pre-check below cannot tell
+    bool erosion_check = false;  // not eroded unless the pre-check cannot tell
     if constexpr (kErode) {
-      // The Green strain of the total deformation, as element_kernel.
-      double dm[9];
-      for (int q = 0; q < 9; ++q) dm[q] = in[(24 + q) * L + j];
-      const double ed[3][3] = {{a[0], a[1], a[2]}, {b[0], b[1], b[2]}, {c[0], c[1], c[2]}};
-      double F[3][3];
-      for (int i = 0; i < 3; ++i)
-        for (int jj = 0; jj < 3; ++jj) {
-          double s = 0;
-          for (int q = 0; q < 3; ++q) s += ed[q][i] * dm[3 * q + jj];
-          F[i][jj] = s;
-        }
-      double e2 = 0;
-      for (int i = 0; i < 3; ++i)
-        for (int jj = 0; jj < 3; ++jj) {
-          const double cc = F[0][i] * F[0][jj] + F[1][i] * F[1][jj] + F[2][i] * F[2][jj];
-          const double E = 0.5 * (cc - (i == jj ? 1.0 : 0.0));
-          e2 += E * E;
-        }
-      sl |= e2 > erode * erode;
+      // Surely not eroded by the strain along the six edges (erosion_bound.hpp); where that cannot
+      // tell, element_kernel runs the exact test (the Green strain of F = Dm Dm0^-1). Computing
+      // F and E here for every element was 12 % of the element pass (bench, erosion off).
+      double inv0[6];
+      for (int q = 0; q < 6; ++q) inv0[q] = in[(24 + q) * L + j];
+      erosion_check = !surely_not_eroded(a, b, c, inv0, in[30 * L + j]);
     }
     double Lv[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
     for (int k = 0; k < 4; ++k)
@@ -329,19 +319,21 @@ void elements_elastic_lanes(int n, const double* __restrict in, double* __restri
     out[18 * L + j] = blend(sl, 1.0, blend(yield_check, 0.5, 0.0));
     out[19 * L + j] = pw;
     out[20 * L + j] = dw;
+    out[21 * L + j] = blend(erosion_check, 1.0, 0.0);
   }
 }
 
 __attribute__((target_clones("avx2", "default"))) void elements_elastic(
     std::int64_t e0, std::int64_t e1, const double* __restrict x0, const double* __restrict u,
-    const double* __restrict v, const double* __restrict dm0inv, const double* __restrict v0,
+    const double* __restrict v, const double* __restrict dm0inv, const float* __restrict erosion_pre,
+    const double* __restrict v0,
     const std::uint8_t* __restrict alive, double dt, double beta, double erode,
     double* __restrict sig, const MohrCoulomb* mc, const double* __restrict mcs,
     const ElasticConsts ec, double* __restrict f, std::uint8_t* __restrict slow,
     double* __restrict w) {
   constexpr int L = kElemLanes;
   const bool plastic = mc != nullptr, eroding = erode > 0;
-  double in[43 * L], out[21 * L];
+  double in[43 * L], out[22 * L];
   double wp = 0, wdmp = 0;
   for (std::int64_t l0 = e0; l0 < e1; l0 += L) {
     const int n = static_cast<int>(std::min<std::int64_t>(L, e1 - l0));
@@ -352,7 +344,7 @@ __attribute__((target_clones("avx2", "default"))) void elements_elastic(
         in[(12 + q) * L + j] = v[12 * e + q];
       }
       if (eroding)
-        for (int q = 0; q < 9; ++q) in[(24 + q) * L + j] = dm0inv[9 * e + q];
+        for (int q = 0; q < 7; ++q) in[(24 + q) * L + j] = erosion_pre[8 * e + q];
       in[33 * L + j] = v0[e];
       in[34 * L + j] = alive[e] != 0 ? 1.0 : 0.0;
       for (int q = 0; q < 6; ++q) in[(35 + q) * L + j] = sig[6 * e + q];
@@ -362,18 +354,26 @@ __attribute__((target_clones("avx2", "default"))) void elements_elastic(
       }
     }
     if (eroding && plastic)
-      elements_elastic_lanes<true, true>(n, in, out, dt, beta, erode, mc, ec);
+      elements_elastic_lanes<true, true>(n, in, out, dt, beta, mc, ec);
     else if (eroding)
-      elements_elastic_lanes<true, false>(n, in, out, dt, beta, erode, mc, ec);
+      elements_elastic_lanes<true, false>(n, in, out, dt, beta, mc, ec);
     else if (plastic)
-      elements_elastic_lanes<false, true>(n, in, out, dt, beta, erode, mc, ec);
+      elements_elastic_lanes<false, true>(n, in, out, dt, beta, mc, ec);
     else
-      elements_elastic_lanes<false, false>(n, in, out, dt, beta, erode, mc, ec);
+      elements_elastic_lanes<false, false>(n, in, out, dt, beta, mc, ec);
     // Back into the elements; the work terms summed in the elements' order.
     for (int j = 0; j < n; ++j) {
       const std::int64_t e = l0 + j;
-      bool sl = out[18 * L + j] != 0.0;
-      if (out[18 * L + j] == 0.5) {
+      bool sl = out[18 * L + j] == 1.0;
+      if (!sl && out[21 * L + j] != 0.0) {
+        // The erosion pre-check could not tell: element_kernel's exact test, on the lanes' own
+        // x0 + u (a strained element that is still elastic: the lanes have done the rest).
+        double X[4][3];
+        for (int k = 0; k < 4; ++k)
+          for (int i = 0; i < 3; ++i) X[k][i] = in[(3 * k + i) * L + j];
+        sl = green_strain_norm2(X, dm0inv + 9 * e) > erode * erode;
+      }
+      if (!sl && out[18 * L + j] == 0.5) {
         // The circle could not tell: the Lode-angle bound, one element at a time (it has a
         // square root and a division; for every element in the lanes it would cost more than
         // it saves). Most such elements of the impact zone are in uniaxial compression, where
@@ -450,6 +450,14 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
     // Rows of Dm^-1 are the gradients of N1..N3.
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) elem_dm0inv_[9 * e + 3 * r + c] = grad[r + 1][c];
+  }
+  // The vector element pass's erosion pre-check (erosion_bound.hpp), 8 floats per concrete element.
+  elem_erosion_pre_.assign(8 * nce, 0.0f);
+  for (std::size_t e = 0; e < nce; ++e) {
+    double X[4][3];
+    for (int k = 0; k < 4; ++k)
+      for (int i = 0; i < 3; ++i) X[k][i] = m_.x0[3 * m_.elem_nodes[4 * e + k] + i];
+    erosion_bound_consts(X, p_.erosion_strain, &elem_erosion_pre_[8 * e], elem_erosion_pre_[8 * e + 6]);
   }
 
   // The spring gather's node offsets (oriented along each virtual surface's normal), the
@@ -737,7 +745,8 @@ void Solver::element_forces() {
       if (p_.scalar_kernels)
         std::fill(slow, slow + (e1 - e0), std::uint8_t{1});
       else
-        elements_elastic(e0, e1, x0, u, v, elem_dm0inv_.data(), elem_v0_.data(), s_.alive.data(), dt,
+        elements_elastic(e0, e1, x0, u, v, elem_dm0inv_.data(), elem_erosion_pre_.data(), elem_v0_.data(),
+                         s_.alive.data(), dt,
                          beta, erode, s_.sig.data(), plastic ? &mc_ : nullptr, s_.mc.data(), ec, f, slow, w);
       w_elem += w[0];
       w_damp += w[1];

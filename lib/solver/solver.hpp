@@ -121,6 +121,9 @@ class Solver {
   double drift_ = 0;                       ///< sum over the steps of dt max |v_i|: a bound on any node's travel
   std::vector<double> f_;             ///< 3 per node: force of this step
   std::vector<double> elem_dm0inv_;   ///< 9 per element: inverse of the initial edge matrix
+  /// 8 per concrete element: the erosion pre-check's 1 / |e0|^2 of its 6 edges and thr, then 0
+  /// (solver/erosion_bound.hpp): the vector pass reads these instead of Dm^-1.
+  std::vector<float> elem_erosion_pre_;
   std::vector<double> elem_v0_;       ///< initial volume
   /// 8 per virtual surface, the spring gather's offsets (3 x node): a0 b0 a1 b1 a2 b2, then the
   /// a-side nodes that span the normal (Model::vs_normal) with a0: a1 a2, or a2 a1 where the
