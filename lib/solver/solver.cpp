@@ -207,6 +207,9 @@ constexpr std::int64_t kNodeChunk = 1024;
 // Degrees of freedom per chunk of the integration (the threads' unit of work).
 constexpr std::int64_t kIntegrateChunk = 3 * 1024;
 
+// Symmetry faces between a prefetch of a face's node data and its use (symmetry_forces).
+constexpr std::size_t kSymAhead = 8;
+
 // Elements per block of the element loop (the vectorised pass, then the rest one by one).
 constexpr int kElemBlock = 64;
 
@@ -945,6 +948,16 @@ void Solver::symmetry_forces() {
   const double* v = s_.v.data();
   double w_spring = 0, w_damp = 0;
   for (std::size_t s = 0; s < nsym; ++s) {
+    if (s + kSymAhead < nsym) {
+      // The faces' nodes are sparse in the node arrays (the blocks on the symmetry planes): the
+      // loads of v waited for memory (18 % of this loop's samples on one instruction, perf).
+      const std::size_t sa = s + kSymAhead;
+      for (int k = 0; k < 3; ++k) {
+        const std::size_t o = 3 * static_cast<std::size_t>(m_.sym_nodes[3 * sa + k]) + m_.sym_axis[sa];
+        __builtin_prefetch(v + o);
+        __builtin_prefetch(f + o, 1);
+      }
+    }
     const int axis = m_.sym_axis[s];
     const double kn = m_.sym_kn[s], TA = T * m_.sym_area[s] / 3.0;
     for (int k = 0; k < 3; ++k) {
