@@ -53,9 +53,14 @@ bench plain-1080 plain-1080 1,2 "$STEPS" 100
 bench frc3-1080 frc3-1080 1,2 "$STEPS" 100
 
 # Sweep: the plain-1080 geometry with every element size scaled by s (tets ~ 1 / s^3). Each
-# mesh is timed over steps of about the same total work (~16 M element-steps, at least 20).
+# mesh is timed over steps of about the same total work (~16 M element-steps, at least 20). The
+# meshes are timed in rounds, every mesh once a round ($REPEAT rounds, the fastest run of each
+# mesh and thread count kept): the ratios between the meshes then compare the same minutes of the
+# host (timed one mesh after the other, the host's drift from minute to minute, 20 % and more,
+# was as large as the differences the sweep is for).
 SWEEP_SCALES=(1 0.63 0.397 0.25)
 if [ "$SWEEP" != 0 ]; then
+  declare -A SWEEP_STEPS
   for s in "${SWEEP_SCALES[@]}"; do
     name=sweep-$s
     fine=$(awk -v s="$s" 'BEGIN{printf "%.6g", 0.0055 * s}')
@@ -63,7 +68,25 @@ if [ "$SWEEP" != 0 ]; then
     model "$name" plain-1080 --fine-size "$fine" --coarse-size "$coarse"
     ne=$(grep -E '^tets:' "$OUT/$name/mesh.txt" | awk '{print $2}')
     steps=$(( 16000000 / ne )); [ "$steps" -lt 20 ] && steps=20
-    bench "$name" plain-1080 1,2 "$steps" 10
+    SWEEP_STEPS[$s]=$steps
+    rm -f "$OUT/$name"/round-*.txt
+  done
+  for r in $(seq "$REPEAT"); do
+    for s in "${SWEEP_SCALES[@]}"; do
+      "$BIN/cdem-bench" "$OUT/sweep-$s/model.h5" --config cases/plain-1080/case.ini --label "sweep-$s" \
+        --threads-list 1,2 --steps "${SWEEP_STEPS[$s]}" --warmup 10 --repeat 1 | tee "$OUT/sweep-$s/round-$r.txt"
+    done
+  done
+  # Each mesh's bench.txt: its header lines, then per thread count the fastest round's line.
+  for s in "${SWEEP_SCALES[@]}"; do
+    d=$OUT/sweep-$s
+    {
+      grep -vE '^threads=' "$d/round-1.txt"
+      for th in 1 2; do
+        grep -hE "^threads=$th " "$d"/round-*.txt | awk '{for (i = 1; i <= NF; ++i) if ($i ~ /^grind_ns=/) {split($i, a, "="); print a[2], $0}}' |
+          sort -g | head -1 | cut -d' ' -f2- | sed "s/ repeat=1 / repeat=$REPEAT rounds /"
+      done
+    } >"$d/bench.txt"
   done
 fi
 
@@ -114,7 +137,8 @@ fi
     echo
     echo "The projectile's mesh is the same in every mesh of the sweep (its 2344 tets, rigid, are counted"
     echo "in \"tets\" but never stepped): per tet of the model the small meshes look cheaper by that share;"
-    echo "\"target tets\" are the concrete elements each step computes."
+    echo "\"target tets\" are the concrete elements each step computes. The meshes are timed in $REPEAT rounds,"
+    echo "every mesh once a round (the fastest run of each kept), so that the ratios compare the same minutes."
     echo
     echo "| s | tets | target tets | steps | ns/element-step 1 thread | 2 threads | speed-up | vs smallest (1 thread) | ns/target-tet-step 1 thread | vs smallest | memory B/element (model + solver) |"
     echo "|---|---|---|---|---|---|---|---|---|---|---|"
