@@ -29,8 +29,9 @@ void erosion_bound_consts(const double X0[4][3], double erode, float inv0[6], fl
   Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(A);
   if (!lu.isInvertible()) return;
   const double C = std::sqrt(12.0) * lu.inverse().norm();  // Frobenius norm of A^-1
-  // The inverse lengths as floats move each |e|^2 / |e0|^2 - 1 by up to 2^-23 (1 + it): the
-  // bound then stays below erode / 2 + 2^-24 C, which must stay well below erode.
+  // The inverse lengths as floats (rounded to nearest, 2^-24 relative) move each
+  // r = |e|^2 / |e0|^2 - 1 by up to 2^-24 (1 + r): where the rounded r pass, the bound is at most
+  // (C / 2)(thr + 2^-24 (1 + thr)), about erode / 2 + 2^-25 C, which must stay well below erode.
   if (!(C > 0) || !(C * std::ldexp(1.0, -24) <= 0.25 * erode)) return;
   // thr rounded down (a float no larger than erode / C).
   const double t = erode / C;

@@ -20,7 +20,8 @@ namespace cdem {
 
 /// The pre-check's constants of an element of initial nodes X0: inv0[k] = 1 / |e0_k|^2 of the
 /// edges X1 - X0, X2 - X0, X3 - X0, X2 - X1, X3 - X1, X3 - X2 (as floats, rounded), and thr
-/// (0 where the element is too distorted for the bound to help: element_kernel tests it).
+/// (-1 where the element is too distorted for the bound to help, or erosion is off: never sure,
+/// element_kernel's test decides).
 void erosion_bound_consts(const double X0[4][3], double erode, float inv0[6], float& thr);
 
 /// The test of the vector pass: true if the element of current edge vectors a = X1 - X0,
