@@ -6,8 +6,9 @@
 # the other by the same share of the L3 and of the memory bus.
 #   bash bench/ab.sh [-r ROUNDS] [-s STEPS] BENCH_A BENCH_B [MODEL [CASE]]
 #   e.g. bash bench/ab.sh -r 10 /tmp/old/cdem-bench build/bin/cdem-bench
-# Prints per round the total grind time (ns per element-step) of A and B, then the means, the
-# ratio B/A of the means, and in how many rounds B was faster. A ratio within about 3 % of 1, or
+# Prints per round the total grind time (ns per element-step) of A and B and their phases, then
+# the means, the ratio B/A of the means, in how many rounds B was faster, and the geometric mean
+# of B/A per phase (a phase the change did not touch is the control). A ratio within about 3 % of 1, or
 # B faster in about half the rounds, is no difference.
 set -euo pipefail
 usage() { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; }
@@ -31,15 +32,24 @@ for x in "$A" "$B"; do [ -x "$x" ] || { echo "ab.sh: $x: not an executable" >&2;
 [ "$(nproc)" -ge 2 ] || { echo "ab.sh: needs 2 cores" >&2; exit 1; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# One line per run: the total, then the phases elements, springs, fibres, integration.
 one() {  # core binary out
   taskset -c "$1" "$2" "$MODEL" --config "$CASE" --threads-list 1 --steps "$STEPS" --warmup 30 --repeat 2 2>&1 |
-    sed -n 's/^threads=1 .* grind_ns=\([0-9.]*\) .*/\1/p' >>"$3"
+    sed -n 's/^threads=1 .* grind_ns=\([0-9.]*\) elements=\([0-9.]*\) springs=\([0-9.]*\) fibres=\([0-9.]*\) contact=[0-9.]* integration=\([0-9.]*\) .*/\1 \2 \3 \4 \5/p' >>"$3"
 }
 for r in $(seq "$ROUNDS"); do
   if [ $((r % 2)) = 1 ]; then ca=0 cb=1; else ca=1 cb=0; fi
   one $ca "$A" "$tmp/a" & one $cb "$B" "$tmp/b" & wait
-  echo "round $r: A $(tail -1 "$tmp/a") B $(tail -1 "$tmp/b") ns per element-step"
+  echo "round $r: A $(tail -1 "$tmp/a" | cut -d' ' -f1) B $(tail -1 "$tmp/b" | cut -d' ' -f1) ns per element-step" \
+    "(elements, springs, fibres, integration: A $(tail -1 "$tmp/a" | cut -d' ' -f2-), B $(tail -1 "$tmp/b" | cut -d' ' -f2-))"
 done
-paste "$tmp/a" "$tmp/b" | awk '{a += $1; b += $2; n++; w += ($2 < $1)}
+# The geometric mean of B/A per phase: a phase whose code the change left alone is the control
+# (its ratio is what the two cores and the host did to the pair; session 10, bench/changes.md).
+paste -d' ' "$tmp/a" "$tmp/b" | awk '{a += $1; b += $6; n++; w += ($6 < $1)
+    for (k = 1; k <= 5; ++k) if ($k > 0 && $(k + 5) > 0) { lr[k] += log($(k + 5) / $k); m[k]++ } }
   END { if (n == 0) { print "ab.sh: no timings (did cdem-bench run?)"; exit 1 }
-        printf "A mean %.1f, B mean %.1f ns per element-step; B/A %.3f; B faster in %d of %d rounds\n", a / n, b / n, b / a, w, n }'
+        printf "A mean %.1f, B mean %.1f ns per element-step; B/A %.3f; B faster in %d of %d rounds\n", a / n, b / n, b / a, w, n
+        split("total elements springs fibres integration", name, " ")
+        printf "B/A, geometric mean over the rounds:"
+        for (k = 1; k <= 5; ++k) if (m[k] > 0) printf " %s %.3f", name[k], exp(lr[k] / m[k])
+        printf "\n" }'
