@@ -133,9 +133,9 @@ std::int64_t springs_lanes(
 /// fn, fs (x, y, z planes), dn, ds (x, y, z): the pairs' state (SolverState); fo (x, y, z per
 /// pair): the force on b, out (only for pairs not flagged 1); w: the spring and damping work of the pairs
 /// done here, added; any_paired_broken: some pair of the block has flag 1 (only then can one be a
-/// closed crack, and only then do the lanes have the closed-crack branch). Every array is doubles read with unit stride and every select is a blend
-/// (core/blend.hpp): the loop vectorises 4 wide with AVX2 (a byte array in it would make GCC
-/// take 32 pairs at once and spill).
+/// closed crack, and only then do the lanes have the closed-crack branch). Every array is doubles
+/// read with unit stride and every select is a blend (core/blend.hpp): the loop vectorises 4 wide
+/// with AVX2 (a byte array in it would make GCC take 32 pairs at once and spill).
 __attribute__((target_clones("avx2", "default"))) std::int64_t springs_intact(
     int np, const double* __restrict nrm, const double* __restrict du, const double* __restrict kc,
     std::int64_t kcs, const double* __restrict brk, double tan_phi, double a_damp, bool breakable, double lost,
@@ -220,10 +220,10 @@ constexpr int kElemLanes = 32;
 /// alive, not inverted, surely not eroded (erosion_bound.hpp) and whose trial stress
 /// mc_surely_elastic clears (elastic with the material law of Eq. 7: no principal stresses
 /// needed). The elements' data are first copied into planes (one per component, kElemLanes
-/// elements each: x0 + u, v, the erosion pre-check's constants, V0, alive, stress, C and T), then a straight-line pass over the lanes that the compiler
-/// vectorises 4 wide (AVX2 clone where the CPU has it, no FMA: each lane does element_kernel's
-/// operations in its order, so the results are bit-identical to it), then the forces and
-/// stresses are copied back. (Read in place, with a stride of 12, GCC 12 does not vectorise the
+/// elements each: x0 + u, v, the erosion pre-check's constants, V0, alive, stress, C and T), then
+/// a straight-line pass over the lanes that the compiler vectorises 4 wide (AVX2 clone where the
+/// CPU has it, no FMA: each lane does element_kernel's operations in its order, so the results
+/// are bit-identical to it), then the forces and stresses are copied back. (Read in place, with a stride of 12, GCC 12 does not vectorise the
 /// loop at all.) Any other element is flagged in slow[e - e0] with its stress untouched, for
 /// element_kernel itself. mc: the Mohr-Coulomb law (nullptr: linear elastic with ec, as
 /// element_kernel). The loop is instantiated for erosion on/off and plastic/elastic (kErode,

@@ -21,7 +21,9 @@ struct Tet {
   double X[4][3];
 };
 
-Tet regular() { return Tet{{{0, 0, 0}, {1, 0, 0}, {0.5, std::sqrt(3.0) / 2, 0}, {0.5, std::sqrt(3.0) / 6, std::sqrt(2.0 / 3.0)}}}; }
+Tet regular() {
+  return Tet{{{0, 0, 0}, {1, 0, 0}, {0.5, std::sqrt(3.0) / 2, 0}, {0.5, std::sqrt(3.0) / 6, std::sqrt(2.0 / 3.0)}}};
+}
 
 // X -> R F X (F symmetric stretch, R a rotation), the same deformation for every node.
 Tet deform(const Tet& t, const Mat3& M) {
