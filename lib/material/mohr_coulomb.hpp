@@ -241,8 +241,9 @@ inline bool mc_surely_elastic(const MohrCoulomb& m, double C, double Tc, const d
 /// A sufficient test that the trial stress is elastic, between mc_surely_elastic and
 /// mc_elastic_by_invariants: no trigonometry and no branch, cheap enough for every element the
 /// first one cannot tell (the solver's element pass runs it in its write-back, one element at a
-/// time; in the vector lanes for every element it cost more than it saved). The extreme principal values are p + 2 r h(c) and p - 2 r h(-c), r =
-/// sqrt(J2 / 3), c = J3 / (2 r^3) = cos(3 theta), h(c) = cos(acos(c) / 3) (principal.hpp);
+/// time; in the vector lanes for every element it cost more than it saved). The extreme
+/// principal values are p + 2 r h(c) and p - 2 r h(-c), r = sqrt(J2 / 3), c = J3 / (2 r^3) =
+/// cos(3 theta), h(c) = cos(acos(c) / 3) (principal.hpp);
 /// h is concave on [-1, 1], so the smallest of its tangents (MohrCoulomb::lode_a, lode_b) is an
 /// upper bound, above it by at most 0.0065 (at c = -1, where h's slope is unbounded).
 /// mc_surely_elastic bounds the deviator by its norm at every Lode angle: in the uniaxial

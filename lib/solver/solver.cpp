@@ -223,8 +223,8 @@ constexpr int kElemLanes = 32;
 /// elements each: x0 + u, v, the erosion pre-check's constants, V0, alive, stress, C and T), then
 /// a straight-line pass over the lanes that the compiler vectorises 4 wide (AVX2 clone where the
 /// CPU has it, no FMA: each lane does element_kernel's operations in its order, so the results
-/// are bit-identical to it), then the forces and stresses are copied back. (Read in place, with a stride of 12, GCC 12 does not vectorise the
-/// loop at all.) Any other element is flagged in slow[e - e0] with its stress untouched, for
+/// are bit-identical to it), then the forces and stresses are copied back. (Read in place, with a
+/// stride of 12, GCC 12 does not vectorise the loop at all.) Any other element is flagged in slow[e - e0] with its stress untouched, for
 /// element_kernel itself. mc: the Mohr-Coulomb law (nullptr: linear elastic with ec, as
 /// element_kernel). The loop is instantiated for erosion on/off and plastic/elastic (kErode,
 /// kPlastic): a loop-invariant `if` in it would stop the vectoriser.
@@ -440,8 +440,11 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
 
   // Initial element geometry: inverse edge matrices (for the total strain that decides
   // erosion) and volumes.
+  // And, per concrete element, the vector element pass's erosion pre-check (erosion_bound.hpp),
+  // 8 floats each.
   elem_dm0inv_.resize(9 * ne);
   elem_v0_.resize(ne);
+  elem_erosion_pre_.assign(8 * nce, 0.0f);
   for (std::size_t e = 0; e < ne; ++e) {
     double X[4][3];
     for (int k = 0; k < 4; ++k)
@@ -453,14 +456,8 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
     // Rows of Dm^-1 are the gradients of N1..N3.
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) elem_dm0inv_[9 * e + 3 * r + c] = grad[r + 1][c];
-  }
-  // The vector element pass's erosion pre-check (erosion_bound.hpp), 8 floats per concrete element.
-  elem_erosion_pre_.assign(8 * nce, 0.0f);
-  for (std::size_t e = 0; e < nce; ++e) {
-    double X[4][3];
-    for (int k = 0; k < 4; ++k)
-      for (int i = 0; i < 3; ++i) X[k][i] = m_.x0[3 * m_.elem_nodes[4 * e + k] + i];
-    erosion_bound_consts(X, p_.erosion_strain, &elem_erosion_pre_[8 * e], elem_erosion_pre_[8 * e + 6]);
+    if (e < nce)
+      erosion_bound_consts(X, p_.erosion_strain, &elem_erosion_pre_[8 * e], elem_erosion_pre_[8 * e + 6]);
   }
 
   // The spring gather's node offsets (oriented along each virtual surface's normal), the
