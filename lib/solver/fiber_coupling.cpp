@@ -217,36 +217,11 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
       // the block nodes 4e .. 4e + 3): its increment at the node, sum_i w_i v_i dt (Eq. 23,
       // interpolate_increment times dt), and sig_xx + sig_yy + sig_zz (sigma_m, Eq. 25); the
       // element data of a node kPrefetch ahead on its way into the cache. A node released by the
-      // erosion of its element is skipped by the kernel (the scalar way below).
-      const std::size_t kn0 = k0 + bn;  // the next block's first node
+      // erosion of its element is skipped by the kernel (the scalar way below). (The fibre arrays
+      // themselves are left to the hardware's stream prefetch: asking for the next block's share
+      // of them here, 8 nodes at a time, made the fibre phase 14 % slower, bench/changes.md.)
       for (int p = 0; p < nk; ++p) {
         const std::size_t k = k0 + p;
-        if ((p & 7) == 0 && kn0 + p + 8 <= kend) {
-          // The next block's share of the fibre arrays into L2, 8 nodes at a time (the kernels
-          // run through each array in bursts, too fast for the hardware's stream prefetch).
-          const std::size_t kq = kn0 + p;
-          for (int l = 0; l < 3; ++l) {
-            __builtin_prefetch(&x0[3 * kq + 8 * l], 0, 2);
-            __builtin_prefetch(&u_[3 * kq + 8 * l], 0, 2);
-            __builtin_prefetch(&v_[3 * kq + 8 * l], 0, 2);
-            __builtin_prefetch(&axis[3 * kq + 8 * l], 0, 2);
-          }
-          for (int l = 0; l < 4; ++l) __builtin_prefetch(&wt[4 * kq + 8 * l], 0, 2);
-          for (int l = 0; l < 3; ++l) __builtin_prefetch(&bf_[3 * kq + 8 * l], 1, 2);
-          __builtin_prefetch(&area[kq], 0, 2);
-          __builtin_prefetch(&bond_fn_[kq], 1, 2);
-          for (int d = 0; d < 3; ++d) __builtin_prefetch(&bond_fs_[d * nf + kq], 1, 2);
-          __builtin_prefetch(&bond_coh_[kq], 1, 2);
-          __builtin_prefetch(&rod_rest_[kq], 0, 2);
-          __builtin_prefetch(&elem[kq], 0, 2);
-          if ((p & 63) == 0) {
-            __builtin_prefetch(&released_[kq], 0, 2);
-            __builtin_prefetch(&bond_pulled_[kq], 1, 2);
-            __builtin_prefetch(&seg_broken_[kq / npf * nseg], 1, 2);
-          }
-          const std::size_t sq = kq / npf * nseg;
-          __builtin_prefetch(&seg_n_[sq], 1, 2);
-        }
         if (k + kPrefetch < kend) {
           const std::size_t en = static_cast<std::size_t>(elem[k + kPrefetch]);
           __builtin_prefetch(v + 12 * en);
