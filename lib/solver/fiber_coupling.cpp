@@ -26,6 +26,8 @@ typedef double v2d __attribute__((vector_size(16)));
 constexpr int kBlockNodes = 1024;
 // How far ahead (fibre nodes, items) the two gathers ask for their random data.
 constexpr std::size_t kPrefetch = 32;
+// How far ahead (fibre nodes) react_block asks for its sums.
+constexpr int kReactAhead = 16;
 
 // omega raised so that 2 / omega is the stable step with stiffness damping xi = beta omega / 2:
 // dt = (2 / omega)(sqrt(1 + xi^2) - xi) (practice.md).
@@ -34,7 +36,64 @@ double damped(double omega, double beta) {
   return omega / (std::sqrt(1.0 + xi * xi) - xi);
 }
 
+// The reactions of a block's n fibre nodes on their insertion elements, -w_i F, summed per
+// element where one thread deals all of the element's fibre nodes (slot[e] >= 0): acc (12 per
+// slot, component d on the element's node i at 4 d + i) += F_d w_i, node by node in the nodes'
+// order. That is the order of the element's items (el_items_ holds them in ascending node order),
+// and each lane does the item gather's operations: the sums are bit for bit the gather's.
+// force: 3 per node (bonds_block's), w: 4 per node. The sums, 12 doubles an element, stay in the
+// cache; the item gather read each node's force a second time, at random, from memory.
+__attribute__((target_clones("avx2", "default"))) void react_block(
+    int n, const double* __restrict force, const double* __restrict w, const std::int32_t* __restrict elem,
+    const std::int32_t* __restrict slot, double* __restrict acc) {
+  typedef double v4d __attribute__((vector_size(32)));
+  for (int p = 0; p < n; ++p) {
+    if (p + kReactAhead < n) {
+      const std::int32_t qa = slot[elem[p + kReactAhead]];
+      if (qa >= 0) {
+        __builtin_prefetch(acc + 12 * static_cast<std::size_t>(qa), 1);
+        __builtin_prefetch(acc + 12 * static_cast<std::size_t>(qa) + 11, 1);
+      }
+    }
+    const std::int32_t q = slot[elem[p]];
+    if (q < 0) continue;
+    v4d wv;
+    std::memcpy(&wv, w + 4 * p, sizeof wv);
+    double* a = acc + 12 * static_cast<std::size_t>(q);
+    for (int d = 0; d < 3; ++d) {
+      v4d ad;
+      std::memcpy(&ad, a + 4 * d, sizeof ad);
+      ad += force[3 * p + d] * wv;
+      std::memcpy(a + 4 * d, &ad, sizeof ad);
+    }
+  }
+}
+
+// The thread that forces()' split of nfib fibres over nt threads (schedule(static)'s: nfib / nt
+// each, one more for the first nfib % nt) deals fibre f to.
+std::int64_t thread_of_fiber(std::int64_t f, std::int64_t nfib, std::int64_t nt) {
+  const std::int64_t cnt = nfib / nt, extra = nfib % nt, b = extra * (cnt + 1);
+  return f < b ? f / (cnt + 1) : extra + (f - b) / cnt;
+}
+
 }  // namespace
+
+void FiberCoupling::deal_reactions(int nt) {
+  // An element with fibre nodes of more than one thread's fibres is gathered after the loop
+  // (slot -1); the others are summed in the loop, by their one thread.
+  std::fill(slot_of_elem_.begin(), slot_of_elem_.end(), -1);
+  const std::int64_t nfib = static_cast<std::int64_t>(nfib_);
+  gathered_ = 0;
+  for (std::size_t q = 0; q < el_.size(); ++q) {
+    const std::int64_t t0 = thread_of_fiber(el_items_[el_start_[q]] / npf_, nfib, nt);
+    bool one = true;
+    for (std::int32_t c = el_start_[q]; c < el_start_[q + 1]; ++c)
+      one = one && thread_of_fiber(el_items_[c] / npf_, nfib, nt) == t0;
+    if (one) slot_of_elem_[el_[q]] = static_cast<std::int32_t>(q);
+    else ++gathered_;
+  }
+  react_nt_ = nt;
+}
 
 void FiberCoupling::setup(const Model& m, double beta) {
   fm_ = &m.fibers;
@@ -94,11 +153,10 @@ void FiberCoupling::setup(const Model& m, double beta) {
     const std::int32_t q = slot[fm.elem[k]];
     el_items_[el_start_[q] + fill[q]++] = static_cast<std::int32_t>(k);
   }
-  item_w_.resize(4 * nf_);
-  for (std::size_t c = 0; c < nf_; ++c) {
-    const std::int32_t k = el_items_[c];
-    for (int i = 0; i < 4; ++i) item_w_[4 * c + i] = fm.w[4 * k + i];
-  }
+  // The reactions' sums per slot (react_block), dealt for a thread count at the first forces().
+  react_acc_.assign(12 * el_.size(), 0.0);
+  slot_of_elem_.assign(ne, -1);
+  react_nt_ = 0;
   // The rods per node pair (fiber/coupling_block.hpp): the rest length of segment j at node j of
   // its fibre (1 at the last node: no segment); E A_f and sigma_t A_f as rod_params has them.
   rod_rest_.assign(nf_, 1.0);
@@ -183,12 +241,17 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
   const std::size_t nf = nf_;
   double work = 0;
   std::int64_t nbad = 0;
+  if (static_cast<int>(nthr) != react_nt_) deal_reactions(static_cast<int>(nthr));
+  // The team is as large as the reactions were dealt for (else every element is gathered).
+  int direct = 1;
 #pragma omp parallel reduction(+ : work, nbad)
   {
     // This thread's fibres as schedule(static) deals them (cnt = nfib / nt each, one more for
     // the first nfib % nt threads): the same fibres, so the same partial work sums, in the same
     // order (fibre by fibre: its bonds, then its rods), as the one-loop form.
     const std::int64_t nt = omp_get_num_threads(), t = omp_get_thread_num();
+    const bool react_here = nt == react_nt_;
+    if (t == 0) direct = react_here;
     std::int64_t cnt = nfib / nt, extra = nfib % nt;
     if (t < extra) {
       ++cnt;
@@ -252,6 +315,9 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
                                  bond_coh_.data() + k0};
       fiber::bonds_block(nk, due, sigsum, v_.data() + 3 * k0, axis + 3 * k0, area + k0, skip, pulled, bc, bs,
                          bf_.data() + 3 * k0, wb);
+      // Their reactions on the elements that only this thread's fibre nodes load.
+      if (react_here)
+        react_block(nk, bf_.data() + 3 * k0, wt + 4 * k0, elem + k0, slot_of_elem_.data(), react_acc_.data());
       fiber::rods_block(np, x0 + 3 * k0, u_.data() + 3 * k0, v_.data() + 3 * k0, rod_rest_.data() + k0, rc,
                         broken, segn, fa, wr);
       // The nodes' total forces; then per fibre, in the order of the scalar loop, the work
@@ -293,12 +359,22 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
     throw UnstableError("fibre node " + std::to_string(bad) + " (fibre " + std::to_string(bad / npf_) +
                         ") has a non-finite displacement (the step is too large for the fibres)");
   }
-  // Reactions -w_i F on the insertion elements' nodes, gathered per element in its items' order
-  // (deterministic; no two threads write one block node). The items' forces are a random access
-  // into bf_: asked for kPrefetch items ahead.
+  // Reactions -w_i F on the insertion elements' nodes, per element (no two threads write one
+  // block node): the block loop's sums, or, for an element whose fibre nodes are dealt to more
+  // than one thread, the sum gathered here in its items' order (the same sum, bit for bit, for
+  // any thread count). The items' forces are a random access into bf_: asked for kPrefetch
+  // items ahead.
   const std::int64_t nel = static_cast<std::int64_t>(el_.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t q = 0; q < nel; ++q) {
+    double* fe = f + 12 * static_cast<std::size_t>(el_[q]);
+    if (direct && slot_of_elem_[el_[q]] >= 0) {
+      double* a = &react_acc_[12 * static_cast<std::size_t>(q)];
+      for (int i = 0; i < 4; ++i)
+        for (int d = 0; d < 3; ++d) fe[3 * i + d] -= a[4 * d + i];
+      std::fill_n(a, 12, 0.0);  // for the next step
+      continue;
+    }
     // acc[d][h]: component d of the reaction on the element's nodes 2h, 2h + 1: 12 sums in the
     // items' order, two lanes each (each lane does the scalar operations).
     v2d acc[3][2] = {};
@@ -308,17 +384,17 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
         __builtin_prefetch(Fn);
         __builtin_prefetch(Fn + 2);
       }
-      const double* F = &bf_[3 * static_cast<std::size_t>(el_items_[c])];
+      const std::size_t k = static_cast<std::size_t>(el_items_[c]);
+      const double* F = &bf_[3 * k];
       v2d w01, w23;
-      std::memcpy(&w01, &item_w_[4 * c], sizeof w01);
-      std::memcpy(&w23, &item_w_[4 * c + 2], sizeof w23);
+      std::memcpy(&w01, &wt[4 * k], sizeof w01);
+      std::memcpy(&w23, &wt[4 * k + 2], sizeof w23);
       for (int d = 0; d < 3; ++d) {
         const v2d Fd = {F[d], F[d]};
         acc[d][0] += w01 * Fd;
         acc[d][1] += w23 * Fd;
       }
     }
-    double* fe = f + 12 * static_cast<std::size_t>(el_[q]);
     for (int i = 0; i < 4; ++i)
       for (int d = 0; d < 3; ++d) fe[3 * i + d] -= acc[d][i / 2][i % 2];
   }

@@ -73,6 +73,10 @@ class FiberCoupling {
   const double* bond_force(std::size_t k) const { return &bf_[3 * k]; }
   double segment_force(std::size_t s) const { return seg_n_[s]; }  ///< axial N, tension +
   bool segment_broken(std::size_t s) const { return seg_broken_[s] != 0; }
+  /// Elements whose reactions forces() gathers after its block loop for the thread count of its
+  /// last call (their fibre nodes belong to more than one thread's fibres); the others are summed
+  /// in the loop.
+  std::size_t gathered_elements() const { return gathered_; }
   /// Holds fibre node k at the velocity vel from the next step on (a prescribed-velocity
   /// condition, e.g. to pull a fibre out). Not part of the checkpoint.
   void drive(std::size_t k, const double vel[3]);
@@ -96,9 +100,15 @@ class FiberCoupling {
   // Elements holding fibre nodes and, per element, its fibre nodes (CSR): the reactions are
   // gathered per element, so no two threads add to one block node.
   std::vector<std::int32_t> el_, el_start_, el_items_;
-  // The gather's weights in its own (element) order: per item c of el_items_, the 4 weights of
-  // its fibre node (the forces it reads from bf_).
-  std::vector<double> item_w_;
+  // The reactions summed in the block loop (react_block, fiber_coupling.cpp): per slot q of el_
+  // 12 sums (component d on the element's node i at 4 d + i), zero between steps; per concrete
+  // element its slot, or -1 where it has no fibre nodes or they are not all one thread's (those
+  // are gathered from bf_ after the loop), as dealt for react_nt_ threads by deal_reactions.
+  std::vector<double> react_acc_;
+  std::vector<std::int32_t> slot_of_elem_;
+  int react_nt_ = 0;
+  std::size_t gathered_ = 0;
+  void deal_reactions(int nt);
   // forces() works through blocks of block_fibres_ whole fibres (fiber/coupling_block.hpp): the
   // rods per node pair, rod_rest_ (per node: the rest length of the segment to the next node),
   // rod_ea_ = E A_f, rod_break_ = sigma_t A_f; per thread a scratch of scratch_stride_ doubles

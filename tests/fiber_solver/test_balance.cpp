@@ -1,10 +1,14 @@
 // Fibre-reinforced blocks through the solver: an unloaded block with many random fibres stays
 // exactly at rest (the coupling adds no spurious force), and the total energy of an undamped
 // impact on a fibre-reinforced block balances the initial kinetic energy (the fibres' kinetic
-// energy plus the work done on their springs and rods, pull-out included).
+// energy plus the work done on their springs and rods, pull-out included); and an impact gives
+// the same state on any number of threads.
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cmath>
+#include <vector>
 
 #include "../common/tool_runner.hpp"
 #include "frc_fixtures.hpp"
@@ -93,4 +97,45 @@ TEST(FiberSolver, UndampedReinforcedImpactBalancesEnergy) {
   EXPECT_LT(worst, 0.01) << "energy drift " << worst;
   RecordProperty("energy_drift", std::to_string(worst));
   RecordProperty("fiber_work_share", std::to_string(work_max));
+}
+
+TEST(FiberSolver, ReinforcedImpactIsTheSameForAnyThreadCount) {
+  // The reactions of the fibre springs on the blocks are summed per element in the element's
+  // fibre nodes' order: in the fibres' block loop where one thread holds all of an element's
+  // fibre nodes, else gathered after it (FiberCoupling::forces). Both give the same sums, so the
+  // state after an impact is the same, bit for bit, on 1, 2 and 3 threads, and the 2- and
+  // 3-thread runs take both ways.
+  test::ScratchDir dir("fibsolve-threads");
+  TetMesh mesh = test::box_mesh(4, 4, 4, {0, 0, -0.02}, {0.02, 0.02, 0}, Part::Target);
+  TetMesh target = mesh;
+  test::append(mesh, test::box_mesh(1, 1, 2, {0, 0, 0}, {0.005, 0.005, 0.01}, Part::Projectile));
+  ModelParams mp;
+  mp.velocity = 50;
+  Model m = build_model(mesh, test::concrete(), test::steel(), mp);
+  fiber::FiberMaterial mat;
+  mat.bond_cohesion = 1e5;
+  const std::string path = dir / "fibers.h5";
+  test::write_fiber_file(path, test::random_fibres(target, 800, 0.3e-3, 0.008, 5), mat, test::mesh_target(target));
+  m.fibers = build_fiber_model(m, path);
+  RunParams p;
+  p.stop_at_rest = false;
+  const int threads0 = omp_get_max_threads();
+  std::vector<std::vector<double>> u, v, uf;
+  for (int nt = 1; nt <= 3; ++nt) {
+    omp_set_num_threads(nt);
+    Solver s(m, p);
+    while (s.state().time < 2e-5) s.step();
+    if (nt == 1) EXPECT_EQ(s.fibers().gathered_elements(), 0u);
+    else EXPECT_GT(s.fibers().gathered_elements(), 0u) << nt << " threads: every element summed in the loop";
+    EXPECT_GT(s.fibers().pulled_out(), 0) << "the fibre springs must carry force";
+    u.push_back(s.state().u);
+    v.push_back(s.state().v);
+    uf.push_back(s.fibers().displacement());
+  }
+  omp_set_num_threads(threads0);
+  for (int k = 1; k < 3; ++k) {
+    EXPECT_TRUE(u[k] == u[0]) << k + 1 << " threads: block displacements differ from 1 thread";
+    EXPECT_TRUE(v[k] == v[0]) << k + 1 << " threads: block velocities differ from 1 thread";
+    EXPECT_TRUE(uf[k] == uf[0]) << k + 1 << " threads: fibre displacements differ from 1 thread";
+  }
 }
