@@ -1,17 +1,19 @@
 #!/usr/bin/env bash
 # The benchmark of the CDEM step (issue 7): grind time by phase of plain-1080 and frc3-1080 at the
-# paper's mesh size on 1 and 2 threads, and a scaling sweep over meshes of about 15 k, 60 k, 240 k
-# and 0.9 M tets; writes results/bench.md.
+# paper's mesh size on 1 and 2 threads (and of frc2-970, the case with a million fibre nodes), and
+# a scaling sweep over meshes of about 15 k, 60 k, 240 k and 0.9 M tets; writes results/bench.md.
 #   bash bench/run.sh [BUILD]      BUILD: the build directory (default $BUILD or "build")
 # Environment: BENCH_OUT (work files, default out/bench), BENCH_REPEAT (runs per measurement, the
 # fastest is kept: default 5), BENCH_STEPS (timed steps on the paper's mesh, default 1000),
-# BENCH_SWEEP=0 to skip the sweep.  Models are made once and reused (delete BENCH_OUT to redo).
+# BENCH_STEPS_FRC2 (timed steps of frc2-970, default 60: about 40 ms a step), BENCH_SWEEP=0 to
+# skip the sweep.  Models are made once and reused (delete BENCH_OUT to redo).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${1:-${BUILD:-build}}
 OUT=${BENCH_OUT:-out/bench}
 REPEAT=${BENCH_REPEAT:-5}
 STEPS=${BENCH_STEPS:-1000}
+STEPS_FRC2=${BENCH_STEPS_FRC2:-60}
 SWEEP=${BENCH_SWEEP:-1}
 MD=results/bench.md
 BIN=$BUILD/bin
@@ -48,9 +50,11 @@ field() { grep -E "${3:-.}" "$1" | head -1 | tr ' ' '\n' | sed -n "s/^$2=//p"; }
 
 model plain-1080 plain-1080
 model frc3-1080 frc3-1080
+model frc2-970 frc2-970
 LOAD0=$(cut -d' ' -f1-3 /proc/loadavg)
 bench plain-1080 plain-1080 1,2 "$STEPS" 100
 bench frc3-1080 frc3-1080 1,2 "$STEPS" 100
+bench frc2-970 frc2-970 1,2 "$STEPS_FRC2" 10
 
 # Sweep: the plain-1080 geometry with every element size scaled by s (tets ~ 1 / s^3). Each
 # mesh is timed over steps of about the same total work (~16 M element-steps, at least 20). The
@@ -109,11 +113,15 @@ fi
   echo "Load average (1, 5, 15 min) before the runs: $LOAD0; after: $(cut -d' ' -f1-3 /proc/loadavg)"
   echo "(above 1, other processes shared the cores: 2-thread figures are then not meaningful)."
   echo
-  echo "## plain-1080 and frc3-1080 at the paper's mesh"
+  echo "## plain-1080, frc3-1080 and frc2-970 at the paper's mesh"
+  echo
+  echo "frc2-970 (the cylinder, 8 720 tets and a million fibre nodes: its fibres are almost all of its step)"
+  echo "shows what a fibre node costs when the fibres' arrays, 350 MB, stream from memory; frc3-1080's 155 k"
+  echo "fibre nodes, 55 MB, mostly do too."
   echo
   echo "| model | tets | threads | total | elements | springs | fibres | contact | integration | output | speed-up | fibres ns/fibre node | total per target tet |"
   echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
-  for name in plain-1080 frc3-1080; do
+  for name in plain-1080 frc3-1080 frc2-970; do
     f=$OUT/$name/bench.txt
     ne=$(field "$f" elements model=)
     t1=$(field "$f" grind_ns threads=1)
@@ -128,7 +136,7 @@ fi
   echo
   echo "Memory (heap bytes per element: the model as read, and what the solver adds):"
   echo
-  for name in plain-1080 frc3-1080; do
+  for name in plain-1080 frc3-1080 frc2-970; do
     echo "- $name: $(grep memory_bytes_per_element "$OUT/$name/bench.txt" | cut -d' ' -f2-)"
   done
   if [ "$SWEEP" != 0 ]; then
