@@ -36,7 +36,7 @@ cg_annotate --show=Ir,DLmr,DLmw,Bcm,Bim "$tmp/cg.out" 2>/dev/null | sed 's/([^)]
   /^ *[0-9,]+ +[0-9,.]+ +[0-9,.]+ +[0-9,.]+ +[0-9,.]+ +(\?\?\?|.*:)/ {
     name = $0; sub(/^ *[0-9,]+ +[0-9,.]+ +[0-9,.]+ +[0-9,.]+ +[0-9,.]+ +/, "", name)
     sub(/^[^:]*:/, "", name); sub(/\(.*$/, "", name)
-    if (name !~ /cdem::/ || name ~ /setup|Solver::Solver|read_|write_|estimate_dt|add_block_stiffness|erosion_bound_consts/) next
+    if (name !~ /cdem::/ || name ~ /setup|Solver::Solver|read_|write_|estimate_dt|add_block_stiffness|erosion_bound_consts|deal_reactions/) next
     for (i = 1; i <= 5; ++i) { v[i] = $i; gsub(/[,.]/, "", v[i]) }
     ir[name] += v[1]; ll[name] += v[2] + v[3]; bm[name] += v[4] + v[5]
   }
