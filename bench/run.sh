@@ -38,33 +38,19 @@ model() {
   fi
 }
 
-# bench NAME CASE THREADS STEPS WARMUP: one cdem-bench line per thread count into $OUT/NAME/bench.txt.
-bench() {
-  local name=$1 case=cases/$2/case.ini threads=$3 steps=$4 warmup=$5
-  "$BIN/cdem-bench" "$OUT/$name/model.h5" --config "$case" --label "$name" --threads-list "$threads" \
-    --steps "$steps" --warmup "$warmup" --repeat "$REPEAT" | tee "$OUT/$name/bench.txt"
-}
-
 # field FILE KEY [LINE-FILTER]: the value of KEY=VALUE on the (first matching) line.
 field() { grep -E "${3:-.}" "$1" | head -1 | tr ' ' '\n' | sed -n "s/^$2=//p"; }
 
 model plain-1080 plain-1080
 model frc3-1080 frc3-1080
 model frc2-970 frc2-970
-LOAD0=$(cut -d' ' -f1-3 /proc/loadavg)
-bench plain-1080 plain-1080 1,2 "$STEPS" 100
-bench frc3-1080 frc3-1080 1,2 "$STEPS" 100
-bench frc2-970 frc2-970 1,2 "$STEPS_FRC2" 10
+# What is timed: "NAME CASE STEPS WARMUP" per model.
+RUNS=("plain-1080 plain-1080 $STEPS 100" "frc3-1080 frc3-1080 $STEPS 100" "frc2-970 frc2-970 $STEPS_FRC2 10")
 
 # Sweep: the plain-1080 geometry with every element size scaled by s (tets ~ 1 / s^3). Each
-# mesh is timed over steps of about the same total work (~16 M element-steps, at least 20). The
-# meshes are timed in rounds, every mesh once a round ($REPEAT rounds, the fastest run of each
-# mesh and thread count kept): the ratios between the meshes then compare the same minutes of the
-# host (timed one mesh after the other, the host's drift from minute to minute, 20 % and more,
-# was as large as the differences the sweep is for).
+# mesh is timed over steps of about the same total work (~16 M element-steps, at least 20).
 SWEEP_SCALES=(1 0.63 0.397 0.25)
 if [ "$SWEEP" != 0 ]; then
-  declare -A SWEEP_STEPS
   for s in "${SWEEP_SCALES[@]}"; do
     name=sweep-$s
     fine=$(awk -v s="$s" 'BEGIN{printf "%.6g", 0.0055 * s}')
@@ -72,27 +58,39 @@ if [ "$SWEEP" != 0 ]; then
     model "$name" plain-1080 --fine-size "$fine" --coarse-size "$coarse"
     ne=$(grep -E '^tets:' "$OUT/$name/mesh.txt" | awk '{print $2}')
     steps=$(( 16000000 / ne )); [ "$steps" -lt 20 ] && steps=20
-    SWEEP_STEPS[$s]=$steps
-    rm -f "$OUT/$name"/round-*.txt
-  done
-  for r in $(seq "$REPEAT"); do
-    for s in "${SWEEP_SCALES[@]}"; do
-      "$BIN/cdem-bench" "$OUT/sweep-$s/model.h5" --config cases/plain-1080/case.ini --label "sweep-$s" \
-        --threads-list 1,2 --steps "${SWEEP_STEPS[$s]}" --warmup 10 --repeat 1 | tee "$OUT/sweep-$s/round-$r.txt"
-    done
-  done
-  # Each mesh's bench.txt: its header lines, then per thread count the fastest round's line.
-  for s in "${SWEEP_SCALES[@]}"; do
-    d=$OUT/sweep-$s
-    {
-      grep -vE '^threads=' "$d/round-1.txt"
-      for th in 1 2; do
-        grep -hE "^threads=$th " "$d"/round-*.txt | awk '{for (i = 1; i <= NF; ++i) if ($i ~ /^grind_ns=/) {split($i, a, "="); print a[2], $0}}' |
-          sort -g | head -1 | cut -d' ' -f2- | sed "s/ repeat=1 / repeat=$REPEAT rounds /"
-      done
-    } >"$d/bench.txt"
+    RUNS+=("$name plain-1080 $steps 10")
   done
 fi
+
+# Every model is timed in rounds, each model once a round on 1 and then 2 threads ($REPEAT
+# rounds, the fastest run of each model and thread count kept): the ratios between the models
+# and the speed-ups then compare the same minutes of the host. (Timed one model after the other,
+# the host's drift from minute to minute, 20 % and more, was as large as the differences the
+# sweep is for, and a slow minute could take all of one model's runs.)
+LOAD0=$(cut -d' ' -f1-3 /proc/loadavg)
+for run in "${RUNS[@]}"; do
+  read -r name _ _ _ <<<"$run"
+  rm -f "$OUT/$name"/round-*.txt
+done
+for r in $(seq "$REPEAT"); do
+  for run in "${RUNS[@]}"; do
+    read -r name case steps warmup <<<"$run"
+    "$BIN/cdem-bench" "$OUT/$name/model.h5" --config "cases/$case/case.ini" --label "$name" \
+      --threads-list 1,2 --steps "$steps" --warmup "$warmup" --repeat 1 | tee "$OUT/$name/round-$r.txt"
+  done
+done
+# Each model's bench.txt: its header lines, then per thread count the fastest round's line.
+for run in "${RUNS[@]}"; do
+  read -r name _ _ _ <<<"$run"
+  d=$OUT/$name
+  {
+    grep -vE '^threads=' "$d/round-1.txt"
+    for th in 1 2; do
+      grep -hE "^threads=$th " "$d"/round-*.txt | awk '{for (i = 1; i <= NF; ++i) if ($i ~ /^grind_ns=/) {split($i, a, "="); print a[2], $0}}' |
+        sort -g | head -1 | cut -d' ' -f2- | sed "s/ repeat=1 / repeat=$REPEAT rounds /"
+    done
+  } >"$d/bench.txt"
+done
 
 # results/bench.md
 {
@@ -104,8 +102,9 @@ fi
   echo "Machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores available,"
   echo "$(free -g | awk '/Mem:/{print $2}') GB RAM; $(c++ --version | head -1); $(date -u +%Y-%m-%d)."
   echo "Each figure is the fastest of $REPEAT runs (the machine may be shared: the fastest run"
-  echo "is the least disturbed one); the 1- and 2-thread runs take turns, so a speed-up compares"
-  echo "runs of the same minutes. ns per element-step: wall time of a phase / (steps x tets);"
+  echo "is the least disturbed one), timed in $REPEAT rounds of every model on 1 and then 2 threads, so"
+  echo "that the speed-ups and the ratios between models compare the same stretch of the host's minutes."
+  echo "ns per element-step: wall time of a phase / (steps x tets);"
   echo "the step starts from the model's initial state (impact at step 0), warm-up steps untimed."
   echo "\"output\" is the history rows and frames cdem-run's loop records (no file writes)."
   echo "\"total per target tet\": the same wall time per step of a concrete element (the rigid projectile's"
@@ -145,8 +144,7 @@ fi
     echo
     echo "The projectile's mesh is the same in every mesh of the sweep (its 2344 tets, rigid, are counted"
     echo "in \"tets\" but never stepped): per tet of the model the small meshes look cheaper by that share;"
-    echo "\"target tets\" are the concrete elements each step computes. The meshes are timed in $REPEAT rounds,"
-    echo "every mesh once a round (the fastest run of each kept), so that the ratios compare the same minutes."
+    echo "\"target tets\" are the concrete elements each step computes (timed in the rounds above)."
     echo
     echo "| s | tets | target tets | steps | ns/element-step 1 thread | 2 threads | speed-up | vs smallest (1 thread) | ns/target-tet-step 1 thread | vs smallest | memory B/element (model + solver) |"
     echo "|---|---|---|---|---|---|---|---|---|---|---|"
