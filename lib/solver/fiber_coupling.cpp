@@ -282,7 +282,7 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
       // element data of a node kPrefetch ahead on its way into the cache. A node released by the
       // erosion of its element is skipped by the kernel (the scalar way below). (The fibre arrays
       // themselves are left to the hardware's stream prefetch: asking for the next block's share
-      // of them here, 8 nodes at a time, made the fibre phase 14 % slower, bench/changes.md.)
+      // of them here, 8 nodes at a time, made the fibre phase 14-20 % slower, bench/changes.md.)
       for (int p = 0; p < nk; ++p) {
         const std::size_t k = k0 + p;
         if (k + kPrefetch < kend) {

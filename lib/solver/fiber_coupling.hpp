@@ -98,7 +98,7 @@ class FiberCoupling {
   std::vector<std::uint8_t> seg_broken_;
   std::vector<double> seg_n_;         // per segment: axial force of this step
   // Elements holding fibre nodes and, per element, its fibre nodes (CSR): the reactions are
-  // gathered per element, so no two threads add to one block node.
+  // summed per element in this order, so no two threads add to one block node.
   std::vector<std::int32_t> el_, el_start_, el_items_;
   // The reactions summed in the block loop (react_block, fiber_coupling.cpp): per slot q of el_
   // 12 sums (component d on the element's node i at 4 d + i), zero between steps; per concrete
