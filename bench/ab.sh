@@ -4,18 +4,25 @@
 # the same minute of the host (the other tenants' load moves the grind time by 20-50 % within the
 # hour: two binaries timed one after the other compare two different minutes), and each slows
 # the other by the same share of the L3 and of the memory bus.
-#   bash bench/ab.sh [-r ROUNDS] [-s STEPS] BENCH_A BENCH_B [MODEL [CASE]]
+# -t (turns): A and B take turns on core 0 instead, one run at a time. For a change to a phase
+# that leans on the memory bus (the fibres), two runs side by side slow each other there and hide
+# the difference (session 11, bench/changes.md); taking turns, each round compares two minutes
+# next to each other, and the fastest run of each is the least disturbed one.
+#   bash bench/ab.sh [-t] [-r ROUNDS] [-s STEPS] BENCH_A BENCH_B [MODEL [CASE]]
 #   e.g. bash bench/ab.sh -r 10 /tmp/old/cdem-bench build/bin/cdem-bench
+#        bash bench/ab.sh -t -r 10 -s 100 A B out/frc3-1080/model.h5 cases/frc3-1080/case.ini
 # Prints per round the total grind time (ns per element-step) of A and B and their phases, then
-# the means, the ratio B/A of the means, in how many rounds B was faster, and the geometric mean
-# of B/A per phase (a phase the change did not touch is the control). A ratio within about 3 % of 1, or
-# B faster in about half the rounds, is no difference.
+# the means, the ratio B/A of the means, in how many rounds B was faster, the geometric mean of
+# B/A per phase (a phase the change did not touch is the control), and each one's fastest run.
+# A ratio within about 3 % of 1, or B faster in about half the rounds, is no difference.
 set -euo pipefail
-usage() { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; }
 ROUNDS=8
 STEPS=200
-while getopts "r:s:h" o; do
+TURNS=0
+while getopts "tr:s:h" o; do
   case $o in
+    t) TURNS=1 ;;
     r) ROUNDS=$OPTARG ;;
     s) STEPS=$OPTARG ;;
     h) usage; exit 0 ;;
@@ -39,7 +46,15 @@ one() {  # core binary out
 }
 for r in $(seq "$ROUNDS"); do
   if [ $((r % 2)) = 1 ]; then ca=0 cb=1; else ca=1 cb=0; fi
-  one $ca "$A" "$tmp/a" & one $cb "$B" "$tmp/b" & wait
+  if [ "$TURNS" = 1 ] && [ $((r % 2)) = 1 ]; then
+    one 0 "$A" "$tmp/a"
+    one 0 "$B" "$tmp/b"
+  elif [ "$TURNS" = 1 ]; then  # the other order every other round (a host speeding up or slowing down)
+    one 0 "$B" "$tmp/b"
+    one 0 "$A" "$tmp/a"
+  else
+    one $ca "$A" "$tmp/a" & one $cb "$B" "$tmp/b" & wait
+  fi
   echo "round $r: A $(tail -1 "$tmp/a" | cut -d' ' -f1) B $(tail -1 "$tmp/b" | cut -d' ' -f1) ns per element-step" \
     "(elements, springs, fibres, integration: A $(tail -1 "$tmp/a" | cut -d' ' -f2-), B $(tail -1 "$tmp/b" | cut -d' ' -f2-))"
 done
@@ -53,3 +68,7 @@ paste -d' ' "$tmp/a" "$tmp/b" | awk '{a += $1; b += $6; n++; w += ($6 < $1)
         printf "B/A, geometric mean over the rounds:"
         for (k = 1; k <= 5; ++k) if (m[k] > 0) printf " %s %.3f", name[k], exp(lr[k] / m[k])
         printf "\n" }'
+# The fastest run of each (total, then the phases): the least disturbed minute.
+for x in a b; do
+  sort -g "$tmp/$x" | head -1 | awk -v x="$(echo $x | tr ab AB)" '{printf "%s fastest: total %s (elements %s, springs %s, fibres %s, integration %s)\n", x, $1, $2, $3, $4, $5}'
+done
