@@ -36,6 +36,76 @@ double damped(double omega, double beta) {
   return omega / (std::sqrt(1.0 + xi * xi) - xi);
 }
 
+// The arrays a block's gather reads (FiberCoupling::forces): the block nodes' velocities (3
+// per block node; element e owns the block nodes 4 e .. 4 e + 3), the element stresses (6 per
+// element), alive (per element, may be null), and per fibre node its insertion element, its 4
+// weights, its released and pulled-out flags; dt.
+struct BlockGather {
+  const double* v;
+  const double* sig;
+  const std::uint8_t* alive;
+  const std::int32_t* elem;
+  const double* wt;
+  const std::uint8_t* released;
+  const std::uint8_t* pulled;
+  double dt;
+};
+
+// Per fibre node k = k0 + p of a block (p < nk) what it needs of its insertion element e: its
+// increment at the node, sum_i w_i v_i dt (Eq. 23, interpolate_increment times dt), into 3
+// planes due[p + d nk]; sig_xx + sig_yy + sig_zz (sigma_m, Eq. 25) into sigsum[p]; skip[p] (1: the
+// node is released, or its element eroded) and pulled[p]. The element's data is a random access:
+// the element of the node kPrefetch ahead (up to node kend) is asked for.
+// The sum over the 4 nodes of the element is done for x, y, z at once (one 4-double load per
+// node, lane 3 unused; AVX2 clone): each lane does the scalar operations in their order (no FMA:
+// target "avx2" has none), so the increment is bit for bit that of the scalar form.
+__attribute__((target_clones("avx2", "default"))) void gather_block(
+    const BlockGather& g, std::size_t k0, int nk, std::size_t kend,
+    double* __restrict due, double* __restrict sigsum, std::int64_t* __restrict skip,
+    std::int64_t* __restrict pulled) {
+  typedef double v4d __attribute__((vector_size(32)));
+  typedef std::int64_t v4i __attribute__((vector_size(32)));
+  const double dt = g.dt;
+  // The pointers the per-node work uses, in registers (the stores through skip / pulled would
+  // otherwise make the compiler read them from g again at every node).
+  const double* __restrict v = g.v;
+  const double* __restrict sig = g.sig;
+  const std::uint8_t* __restrict alive = g.alive;
+  const std::int32_t* __restrict elem = g.elem;
+  const double* __restrict wt = g.wt;
+  const std::uint8_t* __restrict released = g.released;
+  const std::uint8_t* __restrict pulled_in = g.pulled;
+  for (int p = 0; p < nk; ++p) {
+    const std::size_t k = k0 + p;
+    if (k + kPrefetch < kend) {
+      const std::size_t en = static_cast<std::size_t>(elem[k + kPrefetch]);
+      __builtin_prefetch(v + 12 * en);
+      __builtin_prefetch(v + 12 * en + 11);
+      __builtin_prefetch(sig + 6 * en);
+      __builtin_prefetch(sig + 6 * en + 2);
+    }
+    const std::size_t e = static_cast<std::size_t>(elem[k]);
+    skip[p] = released[k] | static_cast<std::uint8_t>(alive && !alive[e]);
+    pulled[p] = pulled_in[k];
+    // The element's 4 nodes' velocities, x y z in lanes 0-2: nodes 0-2 from 4-double loads at
+    // 0, 3, 6; node 3 from one at 8 (the element's last 4 values), moved down a lane.
+    const double* ve = v + 12 * e;
+    v4d a, b, c, d;
+    std::memcpy(&a, ve, sizeof a);
+    std::memcpy(&b, ve + 3, sizeof b);
+    std::memcpy(&c, ve + 6, sizeof c);
+    std::memcpy(&d, ve + 8, sizeof d);
+    d = __builtin_shuffle(d, v4i{1, 2, 3, 3});
+    const double* w = wt + 4 * k;
+    const v4d r = (((w[0] * a + w[1] * b) + w[2] * c) + w[3] * d) * dt;
+    due[p] = r[0];
+    due[p + nk] = r[1];
+    due[p + 2 * nk] = r[2];
+    const double* s6 = sig + 6 * e;
+    sigsum[p] = s6[0] + s6[1] + s6[2];
+  }
+}
+
 // The reactions of a block's n fibre nodes on their insertion elements, -w_i F, summed per
 // element where one thread deals all of the element's fibre nodes (slot[e] >= 0): acc (12 per
 // slot, component d on the element's node i at 4 d + i) += F_d w_i, node by node in the nodes'
@@ -276,32 +346,11 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
       const std::int64_t fe = std::min<std::int64_t>(fhi, fb + block_fibres_);
       const std::size_t k0 = static_cast<std::size_t>(fb) * npf, s0 = static_cast<std::size_t>(fb) * nseg;
       const int nk = static_cast<int>((fe - fb) * npf), np = nk - 1;
-      // Gather what each node needs of its insertion element e (a random access; element e owns
-      // the block nodes 4e .. 4e + 3): its increment at the node, sum_i w_i v_i dt (Eq. 23,
-      // interpolate_increment times dt), and sig_xx + sig_yy + sig_zz (sigma_m, Eq. 25); the
-      // element data of a node kPrefetch ahead on its way into the cache. A node released by the
-      // erosion of its element is skipped by the kernel (the scalar way below). (The fibre arrays
+      // What each node needs of its insertion element (gather_block). The fibre arrays
       // themselves are left to the hardware's stream prefetch: asking for the next block's share
-      // of them here, 8 nodes at a time, made the fibre phase 14-20 % slower, bench/changes.md.)
-      for (int p = 0; p < nk; ++p) {
-        const std::size_t k = k0 + p;
-        if (k + kPrefetch < kend) {
-          const std::size_t en = static_cast<std::size_t>(elem[k + kPrefetch]);
-          __builtin_prefetch(v + 12 * en);
-          __builtin_prefetch(v + 12 * en + 11);
-          __builtin_prefetch(sig + 6 * en);
-          __builtin_prefetch(sig + 6 * en + 2);
-        }
-        const std::size_t e = static_cast<std::size_t>(elem[k]);
-        skip[p] = released_[k] | static_cast<std::uint8_t>(alive && !alive[e]);
-        pulled[p] = bond_pulled_[k];
-        const double* ve = v + 12 * e;
-        const double w0 = wt[4 * k], w1 = wt[4 * k + 1], w2 = wt[4 * k + 2], w3 = wt[4 * k + 3];
-        for (int d = 0; d < 3; ++d)
-          due[p + d * nk] = (w0 * ve[d] + w1 * ve[3 + d] + w2 * ve[6 + d] + w3 * ve[9 + d]) * dt;
-        const double* s6 = sig + 6 * e;
-        sigsum[p] = s6[0] + s6[1] + s6[2];
-      }
+      // of them here, 8 nodes at a time, made the fibre phase 14-20 % slower (bench/changes.md).
+      const BlockGather g{v, sig, alive, elem, wt, released_.data(), bond_pulled_.data(), dt};
+      gather_block(g, k0, nk, kend, due, sigsum, skip, pulled);
       // Node pair (j, j + 1) of a fibre is its segment j; the pair (last node, next fibre's first)
       // is none: broken, so that it is computed harmlessly, and ignored.
       for (std::int64_t fl = 0; fl < fe - fb; ++fl) {
