@@ -20,17 +20,20 @@
 namespace cdem::fiber {
 
 /// The constants of a block of bond springs: K_n = kn_per_area A_bar, K_s = ks_per_area A_bar,
-/// mu_bar (bond_params); dt; bd = beta / dt, the stiffness damping (0: none).
+/// mu_bar (bond_params); dt; bd = beta / dt, the stiffness damping (0: none); cohesion: the
+/// material's C_bar, the cohesion of every node not pulled out (a pulled-out node's is 0: Eq. 27,
+/// bond_update), so that it need not be stored per node.
 struct BondBlockConsts {
   double kn_per_area = 0, ks_per_area = 0, mu = 0;
   double dt = 0, bd = 0;
+  double cohesion = 0;
 };
 
-/// Bond state of the fibre nodes, structure of arrays (BondState's fields but pulled_out).
+/// Bond state of the fibre nodes, structure of arrays (BondState's fields but pulled_out and the
+/// cohesion, which pulled_out gives).
 struct BondArrays {
   double* fn = nullptr;
   double* fs[3] = {nullptr, nullptr, nullptr};
-  double* cohesion = nullptr;
 };
 
 /// Eq. 24-27 and the bond damping for the n fibre nodes k = 0 .. n - 1 of a block (all pointers

@@ -23,13 +23,12 @@ void bonds_block(
     const std::int64_t* __restrict skip, std::int64_t* __restrict pulled_out,
     const BondBlockConsts& c, const BondArrays& s, double* __restrict force,
     double* __restrict work) {
-  const double kna = c.kn_per_area, ksa = c.ks_per_area, mu = c.mu, dt = c.dt, bd = c.bd;
+  const double kna = c.kn_per_area, ksa = c.ks_per_area, mu = c.mu, dt = c.dt, bd = c.bd, coh0 = c.cohesion;
   const bool damp = bd > 0;
   double* __restrict sfn = s.fn;
   double* __restrict sf0 = s.fs[0];
   double* __restrict sf1 = s.fs[1];
   double* __restrict sf2 = s.fs[2];
-  double* __restrict scoh = s.cohesion;
 #pragma omp simd
   for (int k = 0; k < n; ++k) {
     const double due0 = due[k], due1 = due[k + n], due2 = due[k + 2 * n];
@@ -41,8 +40,9 @@ void bonds_block(
     // bond_update (Eq. 24-27).
     const double dd0 = duf0 - due0, dd1 = duf1 - due1, dd2 = duf2 - due2;
     const double ddn = p0 * dd0 + p1 * dd1 + p2 * dd2;
-    const double fn_old = sfn[k], coh_old = scoh[k], a0 = sf0[k], a1 = sf1[k], a2 = sf2[k];
+    const double fn_old = sfn[k], a0 = sf0[k], a1 = sf1[k], a2 = sf2[k];
     const std::int64_t pul_old = pulled_out[k];
+    const double coh_old = pul_old != 0 ? 0.0 : coh0;  // C_bar until pulled out, then 0
     const double fn = fn_old - kn * ddn;
     const double t0 = a0 - ks * (dd0 - ddn * p0);
     const double t1 = a1 - ks * (dd1 - ddn * p1);
@@ -68,7 +68,6 @@ void bonds_block(
     sf0[k] = keep ? a0 : fs0;
     sf1[k] = keep ? a1 : fs1;
     sf2[k] = keep ? a2 : fs2;
-    scoh[k] = keep | !ev ? coh_old : 0.0;
     pulled_out[k] = keep ? pul_old : static_cast<std::int64_t>(pulled);
     force[3 * k] = keep ? 0.0 : F0;  // a released node: no insertion springs
     force[3 * k + 1] = keep ? 0.0 : F1;

@@ -195,7 +195,7 @@ void FiberCoupling::setup(const Model& m, double beta) {
   bond_fn_.assign(nf_, b0.fn);
   bond_fs_.assign(3 * nf_, 0.0);
   for (int d = 0; d < 3; ++d) std::fill_n(bond_fs_.begin() + d * nf_, nf_, b0.fs[d]);
-  bond_coh_.assign(nf_, b0.cohesion);
+  cohesion0_ = b0.cohesion;
   bond_pulled_.assign(nf_, b0.pulled_out);
   released_.assign(nf_, 0);
   for (std::size_t k = 0; k < nf_; ++k) inv_mass_[k] = 1.0 / fm.mass[k];
@@ -301,7 +301,7 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
   const std::int32_t* elem = fm_->elem.data();
   const double* area = fm_->area.data();
   const fiber::FiberMaterial& mat = fm_->material;
-  const fiber::BondBlockConsts bc{mat.bond_stiffness, mat.lateral_stiffness, mat.bond_friction, dt, bd};
+  const fiber::BondBlockConsts bc{mat.bond_stiffness, mat.lateral_stiffness, mat.bond_friction, dt, bd, cohesion0_};
   const fiber::RodBlockConsts rc{rod_ea_, rod_break_, dt, bd};
   const std::size_t nthr = static_cast<std::size_t>(std::max(1, omp_get_max_threads()));
   if (scratch_.size() < nthr * scratch_stride_) {  // once per thread count, not per step
@@ -360,8 +360,7 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
       // Insertion springs S_n, S_s of each node against its element (Eq. 23-27), then the rods
       // between consecutive nodes from the current positions (breakage in tension).
       const fiber::BondArrays bs{bond_fn_.data() + k0,
-                                 {bond_fs_.data() + k0, bond_fs_.data() + nf + k0, bond_fs_.data() + 2 * nf + k0},
-                                 bond_coh_.data() + k0};
+                                 {bond_fs_.data() + k0, bond_fs_.data() + nf + k0, bond_fs_.data() + 2 * nf + k0}};
       fiber::bonds_block(nk, due, sigsum, v_.data() + 3 * k0, axis + 3 * k0, area + k0, skip, pulled, bc, bs,
                          bf_.data() + 3 * k0, wb);
       // Their reactions on the elements that only this thread's fibre nodes load.
@@ -388,7 +387,6 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
             released_[k] = 1;
             bond_fn_[k] = 0.0;
             for (int d = 0; d < 3; ++d) bond_fs_[d * nf + k] = 0.0;
-            bond_coh_[k] = 0.0;
           }
         }
         for (int j = 0; j < nseg; ++j) {
@@ -492,7 +490,7 @@ fiber::BondState FiberCoupling::bond(std::size_t k) const {
   fiber::BondState s;
   s.fn = bond_fn_[k];
   for (int d = 0; d < 3; ++d) s.fs[d] = bond_fs_[d * nf_ + k];
-  s.cohesion = bond_coh_[k];
+  s.cohesion = bond_pulled_[k] || released_[k] ? 0.0 : cohesion0_;
   s.pulled_out = bond_pulled_[k];
   return s;
 }
@@ -545,7 +543,9 @@ void FiberCoupling::write_state(h5::File& f, const std::string& g) const {
   f.write(g + "/v", v_, 3);
   f.write(g + "/bond_fn", bond_fn_);
   f.write(g + "/bond_fs", fsv, 3);
-  f.write(g + "/bond_cohesion", bond_coh_);
+  std::vector<double> coh(nf_);
+  for (std::size_t k = 0; k < nf_; ++k) coh[k] = bond(k).cohesion;
+  f.write(g + "/bond_cohesion", coh);
   f.write(g + "/pulled_out", bond_pulled_);
   std::vector<double> bfv(3 * nf_);
   for (std::size_t k = 0; k < nf_; ++k)
@@ -588,7 +588,12 @@ void FiberCoupling::read_state(const h5::File& f, const std::string& g) {
   bond_fn_.swap(fn);
   for (std::size_t k = 0; k < nf_; ++k)
     for (int d = 0; d < 3; ++d) bond_fs_[d * nf_ + k] = fsv[3 * k + d];
-  bond_coh_.swap(coh);
+  // The cohesion is not kept per node (pulled out or released: 0, else C_bar); a checkpoint's
+  // column must agree.
+  for (std::size_t k = 0; k < nf_; ++k)
+    if (coh[k] != (pulled[k] || released_[k] ? 0.0 : cohesion0_))
+      throw InputError(f.path() + ": checkpoint's bond cohesion of fibre node " + std::to_string(k) +
+                       " does not match its pulled-out and released flags");
   bond_pulled_.swap(pulled);
 }
 

@@ -92,7 +92,8 @@ class FiberCoupling {
   std::vector<double> inv_mass_;
   // Bond state (fiber::BondState) as structure of arrays for the block kernel: F_n, F_s (3 planes
   // of nf: component d of node k at d nf + k), C_bar, pulled out.
-  std::vector<double> bond_fn_, bond_fs_, bond_coh_;
+  std::vector<double> bond_fn_, bond_fs_;
+  double cohesion0_ = 0;  // C_bar of a node neither pulled out nor released (theirs is 0)
   std::vector<std::uint8_t> bond_pulled_;
   std::vector<std::uint8_t> released_;  // per fibre node: 1 once its insertion element is eroded
   std::vector<std::uint8_t> seg_broken_;

@@ -52,7 +52,7 @@ Counts compare(BF bonds_block, RF rods_block) {
       const double scale = std::pow(10.0, -3 + 4 * P(rng));
       std::vector<double> due(3 * n), sigsum(n), vf(3 * n), axis(3 * n), area(n);
       std::vector<BondState> ref(n);
-      std::vector<double> fn(n), fs(3 * n), coh(n), force(3 * n), work(n);
+      std::vector<double> fn(n), fs(3 * n), force(3 * n), work(n);
       std::vector<std::int64_t> skip(n), pulled(n);
       for (int k = 0; k < n; ++k) {
         for (int d = 0; d < 3; ++d) { due[k + d * n] = U(rng) * scale * dt; vf[3 * k + d] = U(rng) * scale; }
@@ -64,16 +64,18 @@ Counts compare(BF bonds_block, RF rods_block) {
         s.pulled_out = P(rng) < 0.2;
         s.cohesion = s.pulled_out ? 0.0 : mat.bond_cohesion;
         s.fn = U(rng) * 200 * scale; for (int d = 0; d < 3; ++d) s.fs[d] = U(rng) * 100 * scale;
-        fn[k] = s.fn; for (int d = 0; d < 3; ++d) fs[k + d * n] = s.fs[d]; coh[k] = s.cohesion; pulled[k] = s.pulled_out;
+        fn[k] = s.fn; for (int d = 0; d < 3; ++d) fs[k + d * n] = s.fs[d]; pulled[k] = s.pulled_out;
         skip[k] = P(rng) < 0.05;
       }
-      BondBlockConsts bc{mat.bond_stiffness, mat.lateral_stiffness, mat.bond_friction, dt, bd};
-      BondArrays ba{fn.data(), {fs.data(), fs.data() + n, fs.data() + 2 * n}, coh.data()};
+      BondBlockConsts bc{mat.bond_stiffness, mat.lateral_stiffness, mat.bond_friction, dt, bd, mat.bond_cohesion};
+      BondArrays ba{fn.data(), {fs.data(), fs.data() + n, fs.data() + 2 * n}};
+      // The kernel keeps no cohesion: C_bar until pulled out, then 0 (as bond_update leaves it).
+      auto coh = [&](int k) { return pulled[k] ? 0.0 : mat.bond_cohesion; };
       bonds_block(n, due.data(), sigsum.data(), vf.data(), axis.data(), area.data(), skip.data(), pulled.data(), bc, ba, force.data(), work.data());
       for (int k = 0; k < n; ++k) {
         BondState s = ref[k];
         if (skip[k]) {
-          if (!same(fn[k], s.fn) || pulled[k] != s.pulled_out || !same(coh[k], s.cohesion)) ++bad;
+          if (!same(fn[k], s.fn) || pulled[k] != s.pulled_out || !same(coh(k), s.cohesion)) ++bad;
           for (int d = 0; d < 3; ++d) if (!same(force[3 * k + d], 0.0)) ++bad;
           continue;
         }
@@ -92,7 +94,7 @@ Counts compare(BF bonds_block, RF rods_block) {
           for (int d = 0; d < 3; ++d) F[d] -= bd * (kn * ddn * p[d] + ks * (dd[d] - ddn * p[d]));
         }
         const double w = F[0] * dd[0] + F[1] * dd[1] + F[2] * dd[2];
-        bool ok = same(fn[k], s.fn) && same(coh[k], s.cohesion) && pulled[k] == s.pulled_out && same(work[k], w);
+        bool ok = same(fn[k], s.fn) && same(coh(k), s.cohesion) && pulled[k] == s.pulled_out && same(work[k], w);
         for (int d = 0; d < 3; ++d) ok = ok && same(fs[k + d * n], s.fs[d]) && same(force[3 * k + d], F[d]);
         if (!ok) { if (bad < 5) ADD_FAILURE() << "bond mismatch, trial " << trial << " node " << k; ++bad; }
       }
