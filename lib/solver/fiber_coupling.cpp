@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <type_traits>
+#include <utility>
 
 #include "core/error.hpp"
 #include "fiber/coupling_block.hpp"
@@ -139,11 +140,16 @@ __attribute__((target_clones("avx2", "default"))) void react_block(
   }
 }
 
-// The thread that forces()' split of nfib fibres over nt threads (schedule(static)'s: nfib / nt
-// each, one more for the first nfib % nt) deals fibre f to.
-std::int64_t thread_of_fiber(std::int64_t f, std::int64_t nfib, std::int64_t nt) {
-  const std::int64_t cnt = nfib / nt, extra = nfib % nt, b = extra * (cnt + 1);
-  return f < b ? f / (cnt + 1) : extra + (f - b) / cnt;
+// Thread t's fibres [first, second) of nfib over nt threads, as schedule(static) deals them:
+// nfib / nt each, one more for the first nfib % nt threads (forces() and deal_reactions).
+std::pair<std::int64_t, std::int64_t> fibre_range(std::int64_t nfib, std::int64_t nt, std::int64_t t) {
+  std::int64_t cnt = nfib / nt, extra = nfib % nt;
+  if (t < extra) {
+    ++cnt;
+    extra = 0;
+  }
+  const std::int64_t lo = cnt * t + extra;
+  return {lo, lo + cnt};
 }
 
 }  // namespace
@@ -152,13 +158,16 @@ void FiberCoupling::deal_reactions(int nt) {
   // An element with fibre nodes of more than one thread's fibres is gathered after the loop
   // (slot -1); the others are summed in the loop, by their one thread.
   std::fill(slot_of_elem_.begin(), slot_of_elem_.end(), -1);
-  const std::int64_t nfib = static_cast<std::int64_t>(nfib_);
+  std::vector<std::int32_t> owner(nfib_);  // per fibre: the thread forces() deals it to
+  for (int t = 0; t < nt; ++t) {
+    const auto [lo, hi] = fibre_range(static_cast<std::int64_t>(nfib_), nt, t);
+    std::fill(owner.begin() + lo, owner.begin() + hi, t);
+  }
   gathered_ = 0;
   for (std::size_t q = 0; q < el_.size(); ++q) {
-    const std::int64_t t0 = thread_of_fiber(el_items_[el_start_[q]] / npf_, nfib, nt);
+    const std::int32_t t0 = owner[el_items_[el_start_[q]] / npf_];
     bool one = true;
-    for (std::int32_t c = el_start_[q]; c < el_start_[q + 1]; ++c)
-      one = one && thread_of_fiber(el_items_[c] / npf_, nfib, nt) == t0;
+    for (std::int32_t c = el_start_[q]; c < el_start_[q + 1]; ++c) one = one && owner[el_items_[c] / npf_] == t0;
     if (one) slot_of_elem_[el_[q]] = static_cast<std::int32_t>(q);
     else ++gathered_;
   }
@@ -316,18 +325,12 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
   int direct = 1;
 #pragma omp parallel reduction(+ : work, nbad)
   {
-    // This thread's fibres as schedule(static) deals them (cnt = nfib / nt each, one more for
-    // the first nfib % nt threads): the same fibres, so the same partial work sums, in the same
-    // order (fibre by fibre: its bonds, then its rods), as the one-loop form.
+    // This thread's fibres as schedule(static) deals them: the same fibres, so the same partial
+    // work sums, in the same order (fibre by fibre: its bonds, then its rods), as the one-loop form.
     const std::int64_t nt = omp_get_num_threads(), t = omp_get_thread_num();
     const bool react_here = nt == react_nt_;
     if (t == 0) direct = react_here;
-    std::int64_t cnt = nfib / nt, extra = nfib % nt;
-    if (t < extra) {
-      ++cnt;
-      extra = 0;
-    }
-    const std::int64_t flo = cnt * t + extra, fhi = flo + cnt;
+    const auto [flo, fhi] = fibre_range(nfib, nt, t);
     const std::size_t kend = static_cast<std::size_t>(fhi) * npf;
     const std::size_t bn = static_cast<std::size_t>(block_fibres_) * npf;  // nodes per block
     // Per block: bond work, due (3 planes of nk), sigma sum per node; per node pair: rod work,

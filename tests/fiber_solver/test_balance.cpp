@@ -25,6 +25,23 @@ double max_speed(const std::vector<double>& v) {
   return m;
 }
 
+// A block with 800 random fibres hit by a small steel projectile at velocity (m/s). Table 2's
+// bond stiffness with a weak cohesion, so that about half the fibre nodes near the impact pull out.
+Model reinforced_impact(const test::ScratchDir& dir, double velocity) {
+  TetMesh mesh = test::box_mesh(4, 4, 4, {0, 0, -0.02}, {0.02, 0.02, 0}, Part::Target);
+  TetMesh target = mesh;
+  test::append(mesh, test::box_mesh(1, 1, 2, {0, 0, 0}, {0.005, 0.005, 0.01}, Part::Projectile));
+  ModelParams mp;
+  mp.velocity = velocity;
+  Model m = build_model(mesh, test::concrete(), test::steel(), mp);
+  fiber::FiberMaterial mat;
+  mat.bond_cohesion = 1e5;
+  const std::string path = dir / "fibers.h5";
+  test::write_fiber_file(path, test::random_fibres(target, 800, 0.3e-3, 0.008, 5), mat, test::mesh_target(target));
+  m.fibers = build_fiber_model(m, path);
+  return m;
+}
+
 }  // namespace
 
 TEST(FiberSolver, UnloadedReinforcedBlockStaysAtRest) {
@@ -56,21 +73,9 @@ TEST(FiberSolver, UnloadedReinforcedBlockStaysAtRest) {
 
 TEST(FiberSolver, UndampedReinforcedImpactBalancesEnergy) {
   test::ScratchDir dir("fibsolve-energy");
-  TetMesh mesh = test::box_mesh(4, 4, 4, {0, 0, -0.02}, {0.02, 0.02, 0}, Part::Target);
-  TetMesh target = mesh;
-  test::append(mesh, test::box_mesh(1, 1, 2, {0, 0, 0}, {0.005, 0.005, 0.01}, Part::Projectile));
-  ModelParams mp;
-  mp.velocity = 20;
-  Model m = build_model(mesh, test::concrete(), test::steel(), mp);
-  // Table 2's bond stiffness with a weak cohesion, so that about half the fibre nodes near the
-  // impact pull out: the work on the springs (stored + dissipated, 2.5 % of the initial energy
-  // here, more than the tolerance) must enter the balance, not only the fibres' kinetic energy.
-  fiber::FiberMaterial mat;
-  mat.bond_cohesion = 1e5;
-  const std::string path = dir / "fibers.h5";
-  test::write_fiber_file(path, test::random_fibres(target, 800, 0.3e-3, 0.008, 5), mat,
-                         test::mesh_target(target));
-  m.fibers = build_fiber_model(m, path);
+  // The work on the springs (stored + dissipated, 2.5 % of the initial energy here, more than the
+  // tolerance) must enter the balance, not only the fibres' kinetic energy.
+  const Model m = reinforced_impact(dir, 20);
   RunParams p;
   p.beta = 0;
   p.plastic = false;
@@ -106,17 +111,7 @@ TEST(FiberSolver, ReinforcedImpactIsTheSameForAnyThreadCount) {
   // state after an impact is the same, bit for bit, on 1, 2 and 3 threads, and the 2- and
   // 3-thread runs take both ways.
   test::ScratchDir dir("fibsolve-threads");
-  TetMesh mesh = test::box_mesh(4, 4, 4, {0, 0, -0.02}, {0.02, 0.02, 0}, Part::Target);
-  TetMesh target = mesh;
-  test::append(mesh, test::box_mesh(1, 1, 2, {0, 0, 0}, {0.005, 0.005, 0.01}, Part::Projectile));
-  ModelParams mp;
-  mp.velocity = 50;
-  Model m = build_model(mesh, test::concrete(), test::steel(), mp);
-  fiber::FiberMaterial mat;
-  mat.bond_cohesion = 1e5;
-  const std::string path = dir / "fibers.h5";
-  test::write_fiber_file(path, test::random_fibres(target, 800, 0.3e-3, 0.008, 5), mat, test::mesh_target(target));
-  m.fibers = build_fiber_model(m, path);
+  const Model m = reinforced_impact(dir, 50);
   RunParams p;
   p.stop_at_rest = false;
   const int threads0 = omp_get_max_threads();
