@@ -130,7 +130,7 @@ int main(int argc, char** argv) {
     }
 
     const std::int64_t n = fiber_count_for_fraction(fraction, dom->volume(), spec);
-    Progress progress(static_cast<double>(n), quiet || n < 20000);
+    Progress progress(static_cast<double>(n), quiet || n < 20000, "cdem-fibers");
     FiberFile ff;
     ff.fibers = generate_fibers(*dom, spec, n, &progress);
     ff.material = mat;

@@ -257,7 +257,7 @@ RunSummary run_model(const Model& model, const RunParams& params, const std::str
                  solver.dt_stable(), solver.dt_limit().c_str(), params.dt_safety, solver.dt(),
                  params.end_time / solver.dt(), params.end_time);
   }
-  Progress progress(params.end_time, params.quiet);
+  Progress progress(params.end_time, params.quiet, "cdem-run");
   auto t0 = std::chrono::steady_clock::now();
   const std::int64_t step0 = solver.state().step;
   std::string status = "complete";
