@@ -18,12 +18,34 @@
 #include <vector>
 
 #include "core/cli.hpp"
+#include "core/error.hpp"
 #include "io/schema.hpp"
 #include "model/model_io.hpp"
 #include "solver/options.hpp"
 #include "solver/solver.hpp"
 
 namespace {
+
+/// "1,2" -> {1, 2}; InputError for anything but a list of thread counts 1 .. 256.
+std::vector<int> parse_threads(const std::string& list) {
+  std::vector<int> t;
+  std::stringstream ss(list);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::size_t used = 0;
+    int n = 0;
+    try {
+      n = std::stoi(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (item.empty() || used != item.size() || n < 1 || n > 256)
+      throw cdem::InputError("--threads-list: '" + item + "' is not a thread count from 1 to 256 (e.g. --threads-list 1,2)");
+    t.push_back(n);
+  }
+  if (t.empty()) throw cdem::InputError("--threads-list: no thread counts (e.g. --threads-list 1,2)");
+  return t;
+}
 
 double heap_bytes() {
   const struct mallinfo2 mi = mallinfo2();
@@ -97,6 +119,7 @@ int main(int argc, char** argv) {
   return cdem::run_tool(app, info, argc, argv, [&] {
     p.quiet = true;
     p.stop_at_rest = false;
+    const std::vector<int> threads = parse_threads(threads_list);  // before the model: fail fast
     const double heap0 = heap_bytes();
     cdem::h5::File in = cdem::h5::File::open(model_path);
     cdem::schema::require_kind(in, "model");
@@ -118,12 +141,6 @@ int main(int argc, char** argv) {
                 m.num_concrete_elems);
     std::printf("memory_bytes_per_element model=%.0f solver=%.0f total=%.0f\n", heap_model / ne,
                 heap_solver / ne, (heap_model + heap_solver) / ne);
-    std::vector<int> threads;
-    {
-      std::stringstream ss(threads_list);
-      std::string item;
-      while (std::getline(ss, item, ',')) threads.push_back(std::stoi(item));
-    }
     // The rounds interleave the thread counts (1, 2, 1, 2, ...): the host's speed drifts over
     // minutes, and a speed-up from runs minutes apart would measure the drift.
     std::vector<Timing> best(threads.size());

@@ -30,7 +30,7 @@ void add_run_options(CLI::App& app, RunParams& p) {
   app.add_flag("!--elastic", p.plastic, "Concrete elements linear elastic (no Mohr-Coulomb)");
   app.add_flag("!--unbreakable", p.breakable, "Semi-springs never fail");
   app.add_option("--history-every", p.history_every, "Steps between history rows")->capture_default_str();
-  app.add_option("--frame-interval", p.frame_interval, "Time between displacement frames, s")->capture_default_str();
+  app.add_option("--frame-interval", p.frame_interval, "Time between displacement frames, s (0: only the last)")->capture_default_str();
   app.add_option("--checkpoint-every", p.checkpoint_every, "Steps between checkpoints (0: none)")->capture_default_str();
   app.add_option("--max-steps", p.max_steps, "Stop after this many steps (0: no limit)")->capture_default_str();
   app.add_flag("-q,--quiet", p.quiet, "No progress or report on stderr");

@@ -257,6 +257,9 @@ RunSummary run_model(const Model& model, const RunParams& params, const std::str
                  solver.dt_stable(), solver.dt_limit().c_str(), params.dt_safety, solver.dt(),
                  params.end_time / solver.dt(), params.end_time);
   }
+  if (!params.quiet && params.dt > solver.dt_stable())
+    std::fprintf(stderr, "cdem-run: warning: --dt %.4e s is %.3g times the estimated stable step %.4e s: the run may not be stable\n",
+                 params.dt, params.dt / solver.dt_stable(), solver.dt_stable());
   Progress progress(params.end_time, params.quiet, "cdem-run");
   auto t0 = std::chrono::steady_clock::now();
   const std::int64_t step0 = solver.state().step;

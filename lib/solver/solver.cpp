@@ -417,6 +417,11 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
   require(p_.contact_friction >= 0, "contact friction must not be negative");
   require(p_.gamma_f > 0 && p_.eps_f > 0, "fracture strains gamma_f and eps_f must be positive");
   require(p_.history_every > 0, "history interval must be positive");
+  require(p_.dt >= 0, "--dt must not be negative (0: the estimated stable step)");
+  require(p_.frame_interval >= 0, "--frame-interval must not be negative (0: only the last frame)");
+  require(p_.checkpoint_every >= 0, "--checkpoint-every must not be negative (0: no checkpoints)");
+  require(p_.max_steps >= 0, "--max-steps must not be negative (0: no limit)");
+  require(p_.rest_velocity >= 0, "--rest-velocity must not be negative");
 
   K_c_ = m_.concrete.bulk();
   G_c_ = m_.concrete.shear();

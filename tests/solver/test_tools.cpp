@@ -89,6 +89,25 @@ TEST(SolverTools, BadInput) {
     EXPECT_EQ(test::count_lines(r.err), 1) << c.cmd << "\n" << r.err;
     EXPECT_FALSE(std::filesystem::exists(c.out)) << c.cmd;
   }
+  // Run options out of range: one line, exit 2, no run file (a model is built for them).
+  ASSERT_EQ(run(tool("cdem-build") + " " + mesh + " --velocity 300 -o " + (dir / "model.h5")).status, 0);
+  int n = 0;
+  for (const char* opt : {"--threads -1", "--threads 100000", "--dt -1e-9", "--frame-interval -1e-5", "--checkpoint-every -1",
+                          "--max-steps=-5", "--rest-velocity -1", "--history-every 0", "--dt-safety 1.5"}) {
+    const std::string out = dir / ("bad-option-" + std::to_string(n++) + ".h5");
+    auto b = run(tool("cdem-run") + " " + (dir / "model.h5") + " " + opt + " --end-time 1e-6 -o " + out);
+    EXPECT_EQ(b.status, 2) << opt << "\n" << b.err;
+    EXPECT_EQ(test::count_lines(b.err), 1) << opt << "\n" << b.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << opt;
+  }
+  // A fixed step above the estimated stable one is the user's to take, with a warning.
+  {
+    auto w = run(tool("cdem-run") + " " + (dir / "model.h5") + " --dt 1e-5 --max-steps 1 -o " + (dir / "warn.h5"));
+    EXPECT_NE(w.err.find("warning: --dt"), std::string::npos) << w.err;
+    auto q = run(tool("cdem-run") + " " + (dir / "model.h5") + " --max-steps 1 -o " + (dir / "nowarn.h5"));
+    EXPECT_EQ(q.status, 0) << q.err;
+    EXPECT_EQ(q.err.find("warning"), std::string::npos) << q.err;
+  }
   // A corrupt model: a text file.
   { std::ofstream(dir / "bad.h5") << "not hdf5\n"; }
   auto r = run(tool("cdem-run") + " " + (dir / "bad.h5") + " -o " + (dir / "r3.h5"));
