@@ -25,6 +25,19 @@ std::string at(const SolverState& s) {
   return buf;
 }
 
+/// Some byte of b[0 .. n) is not zero (8 at a time).
+bool any_nonzero(const std::uint8_t* b, std::size_t n) {
+  std::uint64_t acc = 0;
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    std::uint64_t w;
+    std::memcpy(&w, b + i, sizeof w);
+    acc |= w;
+  }
+  for (; i < n; ++i) acc |= b[i];
+  return acc != 0;
+}
+
 // Surfaces per block of the spring loop: the block's buffers (24 kB here and 6 kB in springs_intact)
 // stay in L1/L2; 64 and 256 measured no faster (bench/changes.md, session 8).
 constexpr int kSpringBlock = 128;
@@ -39,7 +52,7 @@ constexpr int kDealt = 4;
 /// closed-crack branch has a square root and a division per lane, which a block of intact pairs,
 /// most of them at the start and away from the impact, would pay for nothing: 1.10 of the time
 /// on the intact plain-1080, paired).
-template <bool kClosed>
+template <bool kClosed, bool kBroken>
 #if defined(__GNUC__)
 inline __attribute__((always_inline))
 #else
@@ -57,7 +70,9 @@ std::int64_t springs_lanes(
     const double n0 = nrm[p], n1 = nrm[p + kB], n2 = nrm[p + 2 * kB];
     const double u0 = du[p], u1 = du[p + kB], u2 = du[p + 2 * kB];
     const double kn = kc[p], ks = kc[p + kcs], TA = kc[p + 2 * kcs], CA = kc[p + 3 * kcs];
-    const double br = brk[p], lost_far = kc[p + 4 * kcs];
+    // kBroken false: no pair of the block is broken (most blocks, away from the impact); br is then
+    // 0 in every lane, as its load would give, and the broken pairs' branches fold away.
+    const double br = kBroken ? brk[p] : 0.0, lost_far = kc[p + 4 * kcs];
     const bool broken = br != 0.0;
     const double ddn = u0 * n0 + u1 * n1 + u2 * n2;
     const double d0 = u0 - ddn * n0, d1 = u1 - ddn * n1, d2 = u2 - ddn * n2;
@@ -133,7 +148,11 @@ std::int64_t springs_lanes(
 /// fn, fs (x, y, z planes), dn, ds (x, y, z): the pairs' state (SolverState); fo (x, y, z per
 /// pair): the force on b, out (only for pairs not flagged 1); w: the spring and damping work of the pairs
 /// done here, added; any_paired_broken: some pair of the block has flag 1 (only then can one be a
-/// closed crack, and only then do the lanes have the closed-crack branch). Every array is doubles
+/// closed crack, and only then do the lanes have the closed-crack branch); any_broken: some pair
+/// of the block is broken (flag 1 or 2; only then do the lanes read the flags: a block of intact
+/// pairs, most of the target until the cracks reach it, runs without the broken pairs' branches,
+/// 52 of springs_intact's 264 instructions per element-step on plain-1080's intact start,
+/// counts.sh). Every array is doubles
 /// read with unit stride and every select is a blend (core/blend.hpp): the loop vectorises 4 wide
 /// with AVX2 (a byte array in it would make GCC take 32 pairs at once and spill).
 __attribute__((target_clones("avx2", "default"))) std::int64_t springs_intact(
@@ -142,16 +161,19 @@ __attribute__((target_clones("avx2", "default"))) std::int64_t springs_intact(
     double* __restrict fn_, double* __restrict fsx,
     double* __restrict fsy, double* __restrict fsz, double* __restrict dn_, double* __restrict dsx,
     double* __restrict dsy, double* __restrict dsz, double* __restrict slow, double* __restrict fo,
-    double* __restrict w, bool any_paired_broken) {
+    double* __restrict w, bool any_paired_broken, bool any_broken) {
   // No `omp simd`: GCC sizes an omp simd loop for the translation unit's default ISA (2 doubles),
   // not for the AVX2 clone. The work terms go into per-pair buffers and are summed afterwards.
   double wsb[kB], wdb[kB];
   const std::int64_t nslow =
       any_paired_broken
-          ? springs_lanes<true>(np, nrm, du, kc, kcs, brk, tan_phi, a_damp, breakable, lost, fn_, fsx, fsy, fsz, dn_,
-                                dsx, dsy, dsz, slow, fo, wsb, wdb)
-          : springs_lanes<false>(np, nrm, du, kc, kcs, brk, tan_phi, a_damp, breakable, lost, fn_, fsx, fsy, fsz, dn_,
-                                 dsx, dsy, dsz, slow, fo, wsb, wdb);
+          ? springs_lanes<true, true>(np, nrm, du, kc, kcs, brk, tan_phi, a_damp, breakable, lost, fn_, fsx, fsy, fsz,
+                                      dn_, dsx, dsy, dsz, slow, fo, wsb, wdb)
+      : any_broken
+          ? springs_lanes<false, true>(np, nrm, du, kc, kcs, brk, tan_phi, a_damp, breakable, lost, fn_, fsx, fsy, fsz,
+                                       dn_, dsx, dsy, dsz, slow, fo, wsb, wdb)
+          : springs_lanes<false, false>(np, nrm, du, kc, kcs, brk, tan_phi, a_damp, breakable, lost, fn_, fsx, fsy,
+                                        fsz, dn_, dsx, dsy, dsz, slow, fo, wsb, wdb);
   // The work terms in 4 partial sums (lane p mod 4), combined at the end. One chain in the pairs'
   // order, 384 dependent adds a block, was 10 % of this kernel's time (perf, session 8). The sum
   // regroups, so the history's work terms move in their last bits; no state depends on them.
@@ -892,7 +914,8 @@ void Solver::spring_forces() {
                        // Only a pair broken but still paired (flag 1) can be a closed crack. memchr
                        // scans the block's flag bytes many at a time; the scalar scan of the
                        // doubles it replaces was 8 % of springs_intact's samples (perf).
-                       std::memchr(sbr + p0, 1, static_cast<std::size_t>(np)) != nullptr);
+                       std::memchr(sbr + p0, 1, static_cast<std::size_t>(np)) != nullptr,
+                       any_nonzero(sbr + p0, static_cast<std::size_t>(np)));
       w_spring += w[0];
       w_damp += w[1];
       // The rest (broken, breaking or slipping pairs) through the full kernel; most blocks have

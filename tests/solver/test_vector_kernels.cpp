@@ -91,3 +91,56 @@ TEST(VectorKernels, BitIdenticalToTheScalarLaw) {
   EXPECT_EQ(a.sp_ds, b.sp_ds);
   EXPECT_EQ(a.sp_broken, b.sp_broken);
 }
+
+// A block of the spring loop (128 surfaces, 384 node pairs) whose only broken pairs are separated
+// for good (flag 2: an eroded neighbour's, or an open crack gone too far) and none broken but
+// paired (flag 1): springs_intact takes such a block in its copy for blocks with broken pairs,
+// not in the one for blocks without (where the flags read as 0 and a separated pair would pull
+// again). The nodes move at random, so every pair's increment is non-zero.
+TEST(VectorKernels, BlockWithOnlySeparatedPairsIsTheScalarLaw) {
+  TetMesh mesh = test::box_mesh(6, 6, 6, {0, 0, -0.03}, {0.03, 0.03, 0}, Part::Target);
+  test::append(mesh, test::box_mesh(2, 2, 2, {0.0, 0.0, 0}, {0.01, 0.01, 0.01}, Part::Projectile));
+  ModelParams mp;
+  mp.velocity = 0;
+  mp.quarter = false;
+  Model m = build_model(mesh, kConcrete, kSteel, mp);
+  RunParams pv;
+  pv.stop_at_rest = false;
+  RunParams ps = pv;
+  ps.scalar_kernels = true;
+  Solver sv(m, pv), ss(m, ps);
+  ASSERT_GT(m.num_vs(), 2u * 128u) << "the test needs a second block of surfaces";
+  unsigned seed = 12345;
+  auto rnd = [&seed] {  // a fixed LCG: the same velocities in both solvers
+    seed = seed * 1103515245u + 12345u;
+    return (static_cast<double>((seed >> 8) & 0xFFFF) / 65535.0 - 0.5) * 2.0;  // m/s
+  };
+  std::vector<double> v0(sv.state().v.size());
+  for (double& x : v0) x = rnd();
+  const std::size_t npr = sv.state().sp_broken.size();
+  for (Solver* s : {&sv, &ss}) {
+    SolverState& st = s->state();
+    st.v = v0;
+    for (std::size_t p : {1u, 7u, 200u, 383u, 390u}) {  // four in block 0, one in block 1
+      st.sp_broken[p] = 2;
+      st.sp_fn[p] = 0.0;
+      for (int i = 0; i < 3; ++i) st.sp_fs[i * npr + p] = 0.0;
+    }
+  }
+  for (std::size_t p = 0; p < 2 * 384; ++p) ASSERT_NE(sv.state().sp_broken[p], 1) << "no pair of blocks 0-1 paired-broken";
+  for (int k = 0; k < 5; ++k) {
+    sv.step();
+    ss.step();
+  }
+  const SolverState& a = sv.state();
+  const SolverState& b = ss.state();
+  EXPECT_EQ(a.sp_broken[1], 2);
+  EXPECT_EQ(a.sp_fn[1], 0.0) << "a separated pair carries nothing";
+  EXPECT_EQ(a.u, b.u);
+  EXPECT_EQ(a.v, b.v);
+  EXPECT_EQ(a.sp_fn, b.sp_fn);
+  EXPECT_EQ(a.sp_fs, b.sp_fs);
+  EXPECT_EQ(a.sp_dn, b.sp_dn);
+  EXPECT_EQ(a.sp_ds, b.sp_ds);
+  EXPECT_EQ(a.sp_broken, b.sp_broken);
+}
