@@ -531,11 +531,15 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
         if (static_cast<std::size_t>(vs_gather_[8 * s + q]) + 3 >= 3 * nn) spring_vec_ok_[s / kSpringBlock] = 0;
   }
   {
-    // Node -> its node pairs, 2 p + side (side 1: b), in the order of the pairs' indices (the
-    // order of the gather, spring_forces); unused entries point at the zero entry after the last
-    // pair of each plane, as side b (+0.0: a sum with it is the sum without it, bit for bit).
-    const std::int32_t none = static_cast<std::int32_t>(2 * 3 * nvs + 1);
+    // Node -> its node pairs, as the index 3 p of the pair's force and, per node, a bit for each
+    // where it is the pair's side a, in the order of the pairs' indices (the order of the gather,
+    // spring_forces); unused entries point at the zero entry after the last pair, as side b (+0.0:
+    // a sum with it is the sum without it, bit for bit).
+    if (9 * nvs + 3 > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()))
+      throw InputError("model: too many virtual surfaces (" + std::to_string(nvs) + ") for 32-bit offsets");
+    const std::int32_t none = static_cast<std::int32_t>(3 * 3 * nvs);
     node_pairs_.assign(3 * m_.num_concrete_nodes, none);
+    node_side_a_.assign(m_.num_concrete_nodes, 0);
     std::vector<std::int32_t> fill(nn, 0);
     for (std::size_t s = 0; s < nvs; ++s)
       for (int k = 0; k < 3; ++k)
@@ -544,7 +548,8 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
           if (nd < 0 || static_cast<std::size_t>(nd) >= m_.num_concrete_nodes || fill[nd] >= 3)
             throw InputError("model: block node " + std::to_string(nd) +
                              " is not a concrete node on at most 3 virtual surfaces");
-          node_pairs_[3 * nd + fill[nd]++] = static_cast<std::int32_t>(2 * (3 * s + k) + side);
+          if (side == 0) node_side_a_[nd] |= static_cast<std::uint8_t>(1u << fill[nd]);
+          node_pairs_[3 * nd + fill[nd]++] = static_cast<std::int32_t>(3 * (3 * s + k));
         }
     // x, y, z per pair, then the zero pair, and one more zero: the node gather's AVX2 copy loads 4
     // doubles at a pair (lane 3, the next pair's x, is not used).
@@ -958,7 +963,7 @@ void Solver::spring_forces() {
   const std::int64_t nchunk = (nn + kNodeChunk - 1) / kNodeChunk;
 #pragma omp parallel for schedule(static)
   for (std::int64_t c = 0; c < nchunk; ++c)
-    spring_node_gather(c * kNodeChunk, std::min(nn, (c + 1) * kNodeChunk), node_pairs_.data(), pf, f_.data(),
+    spring_node_gather(c * kNodeChunk, std::min(nn, (c + 1) * kNodeChunk), node_pairs_.data(), node_side_a_.data(), pf, f_.data(),
                        !p_.scalar_kernels);
 }
 

@@ -140,10 +140,13 @@ class Solver {
   /// copy reads a pair's force with one 4-double load). Each pair writes only its own entries: no
   /// races. (x, y, z, 0 per pair, aligned, was 8 B a pair more to write and read back.)
   std::vector<double> sp_force_;
-  /// 3 per concrete node: its node pairs as 2 p + side (side 1: b), in the pairs' order; a block
-  /// node lies on at most 3 faces of its block, so on at most 3 pairs. Unused: the last (zero) pair.
-  /// The gather is a dense sum per node in the pairs' order (deterministic for any thread count).
+  /// 3 per concrete node: its node pairs as the index 3 p of their force in sp_force_, in the
+  /// pairs' order; a block node lies on at most 3 faces of its block, so on at most 3 pairs.
+  /// Unused: the last (zero) pair. node_side_a_: per concrete node, bit k set where it is side a
+  /// of its k-th pair (it gets -F). The gather is a dense sum per node in the pairs' order
+  /// (deterministic for any thread count).
   std::vector<std::int32_t> node_pairs_;
+  std::vector<std::uint8_t> node_side_a_;
   std::vector<std::int32_t> proj_nodes_;
   std::vector<std::int32_t> elem_vs_start_, elem_vs_;  ///< element -> virtual surfaces / symmetry faces
   std::vector<std::uint8_t> eroded_done_;

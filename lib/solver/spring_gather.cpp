@@ -69,19 +69,18 @@ void spring_gather(const SpringGatherIn& in, const SpringGatherOut& out, bool ve
   gather_scalar(in, out, s, in.s1);
 }
 
-void spring_node_gather(std::int64_t i0, std::int64_t i1, const std::int32_t* node_pairs, const double* pair_force,
-                        double* f, bool vec) {
+void spring_node_gather(std::int64_t i0, std::int64_t i1, const std::int32_t* pair_x, const std::uint8_t* side_a,
+                        const double* pair_force, double* f, bool vec) {
 #if CDEM_SPRING_GATHER_X86
-  if (vec && spring_gather_vectorised()) return v3::spring_node_gather(i0, i1, node_pairs, pair_force, f);
+  if (vec && spring_gather_vectorised()) return v3::spring_node_gather(i0, i1, pair_x, side_a, pair_force, f);
 #else
   (void)vec;
 #endif
   for (std::int64_t i = i0; i < i1; ++i) {
     double a0 = 0, a1 = 0, a2 = 0;
     for (int k = 0; k < 3; ++k) {
-      const std::int32_t c = node_pairs[3 * i + k];
-      const double* q = pair_force + 3 * static_cast<std::int64_t>(c >> 1);
-      const bool b = c & 1;
+      const double* q = pair_force + pair_x[3 * i + k];
+      const bool b = ((side_a[i] >> k) & 1) == 0;
       // Branch-free: side a or b is as good as random from node to node (core/blend.hpp).
       a0 += negate_unless(b, q[0]);
       a1 += negate_unless(b, q[1]);

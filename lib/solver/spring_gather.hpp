@@ -46,12 +46,13 @@ void spring_gather(const SpringGatherIn& in, const SpringGatherOut& out, bool ve
 
 /// The semi-springs' forces into the block nodes i0 .. i1 - 1 (the second half of the spring
 /// loop): f_i += the sum of its pairs' forces, in the pairs' order from 0, +F where node i is a
-/// pair's side b and -F where it is side a. node_pairs: 3 per node, 2 p + side (an unused entry:
-/// the zero pair after the last); pair_force: x, y, z per pair (the AVX2 copy loads 4 doubles
+/// pair's side b and -F where it is side a. pair_x: 3 per node, the index 3 p of its k-th pair's
+/// force (an unused entry: the zero pair after the last); side_a: per node, bit k set where the
+/// node is side a of its k-th pair; pair_force: x, y, z per pair (the AVX2 copy loads 4 doubles
 /// at 3 p: the array holds one double after the last pair).
 /// vec: the AVX2 copy may be used (same operations per component, the same bits).
-void spring_node_gather(std::int64_t i0, std::int64_t i1, const std::int32_t* node_pairs, const double* pair_force,
-                        double* f, bool vec);
+void spring_node_gather(std::int64_t i0, std::int64_t i1, const std::int32_t* pair_x, const std::uint8_t* side_a,
+                        const double* pair_force, double* f, bool vec);
 
 /// True when spring_gather's AVX2 copy is built and this CPU runs it.
 bool spring_gather_vectorised();
@@ -61,8 +62,8 @@ namespace v3 {
 /// planes count from in.s0.
 void spring_gather4(const SpringGatherIn& in, const SpringGatherOut& out, std::int64_t s0, std::int64_t s1);
 /// The AVX2 copy of spring_node_gather.
-void spring_node_gather(std::int64_t i0, std::int64_t i1, const std::int32_t* node_pairs, const double* pair_force,
-                        double* f);
+void spring_node_gather(std::int64_t i0, std::int64_t i1, const std::int32_t* pair_x, const std::uint8_t* side_a,
+                        const double* pair_force, double* f);
 }  // namespace v3
 
 }  // namespace cdem

@@ -105,17 +105,34 @@ void spring_gather4(const SpringGatherIn& in, const SpringGatherOut& out, std::i
   }
 }
 
-void spring_node_gather(std::int64_t i0, std::int64_t i1, const std::int32_t* node_pairs, const double* pair_force,
-                        double* f) {
+namespace {
+
+/// kSideMasks[code][k]: the sign bit in every lane where bit k of code is set (the node is side a
+/// of its k-th pair: -F), else 0: one aligned load per pair instead of building the mask from
+/// the pair's index (5 of the 11 instructions a pair took).
+struct SideMasks {
+  alignas(32) long long m[8][3][4];
+  constexpr SideMasks() : m{} {
+    for (int c = 0; c < 8; ++c)
+      for (int k = 0; k < 3; ++k)
+        for (int l = 0; l < 4; ++l) m[c][k][l] = ((c >> k) & 1) ? static_cast<long long>(0x8000000000000000ull) : 0;
+  }
+};
+constexpr SideMasks kSideMasks{};
+
+}  // namespace
+
+void spring_node_gather(std::int64_t i0, std::int64_t i1, const std::int32_t* pair_x, const std::uint8_t* side_a,
+                        const double* pair_force, double* f) {
   for (std::int64_t i = i0; i < i1; ++i) {
     // x, y, z of the sum in lanes 0-2: 0 + F1 + F2 + F3 as the scalar loop adds them, each F
     // with its sign bit flipped where node i is the pair's side a.
+    const long long(*m)[4] = kSideMasks.m[side_a[i] & 7];
     v4d acc = {0, 0, 0, 0};
     for (int k = 0; k < 3; ++k) {
-      const std::int32_t c = node_pairs[3 * i + k];
-      const long long flip = static_cast<long long>(static_cast<unsigned long long>(~c & 1) << 63);
-      const v4i m = {flip, flip, flip, flip};
-      acc += (v4d)((v4i)load(pair_force + 3 * static_cast<std::int64_t>(c >> 1)) ^ m);  // lane 3 unused
+      v4i mk;
+      std::memcpy(&mk, m[k], sizeof mk);
+      acc += (v4d)((v4i)load(pair_force + pair_x[3 * i + k]) ^ mk);  // lane 3 unused
     }
     f[3 * i] += acc[0];
     f[3 * i + 1] += acc[1];

@@ -99,14 +99,28 @@ TEST(SpringGather, VectorCopyIsTheScalarLoopBitForBit) {
   }
 }
 
+// From node entries 2 p + side (side 1: b) to the gather's pair indices 3 p and side-a bits.
+void split_entries(const std::vector<std::int32_t>& c, std::vector<std::int32_t>& pair_x, std::vector<std::uint8_t>& side_a) {
+  pair_x.resize(c.size());
+  side_a.assign(c.size() / 3, 0);
+  for (std::size_t j = 0; j < c.size(); ++j) {
+    pair_x[j] = 3 * (c[j] >> 1);
+    if ((c[j] & 1) == 0) side_a[j / 3] |= static_cast<std::uint8_t>(1u << (j % 3));
+  }
+}
+
 TEST(SpringNodeGather, SignsAndOrderOfTheSum) {
   // Pairs 0, 1, 2 and the zero pair 3. Node 0: side b of pair 0, side a of pair 1, unused slot;
   // node 1: side a of pairs 0 and 2, side b of pair 1.
   const std::vector<double> pf = {1.0, -2.0, 0.5, 4.0, 8.0, -16.0, 1e-20, 3.0, -0.0, 0, 0, 0, 0};
-  const std::vector<std::int32_t> np = {2 * 0 + 1, 2 * 1 + 0, 2 * 3 + 1, 2 * 0 + 0, 2 * 1 + 1, 2 * 2 + 0};
+  std::vector<std::int32_t> px;
+  std::vector<std::uint8_t> sa;
+  split_entries({2 * 0 + 1, 2 * 1 + 0, 2 * 3 + 1, 2 * 0 + 0, 2 * 1 + 1, 2 * 2 + 0}, px, sa);
+  ASSERT_EQ(sa[0], 0b010);
+  ASSERT_EQ(sa[1], 0b101);
   for (const bool vec : {false, true}) {
     std::vector<double> f = {10.0, 20.0, 30.0, 0.0, 0.0, 0.0};
-    spring_node_gather(0, 2, np.data(), pf.data(), f.data(), vec);
+    spring_node_gather(0, 2, px.data(), sa.data(), pf.data(), f.data(), vec);
     EXPECT_EQ(f[0], 10.0 + (1.0 - 4.0));
     EXPECT_EQ(f[1], 20.0 + (-2.0 - 8.0));
     EXPECT_EQ(f[2], 30.0 + (0.5 + 16.0));
@@ -125,13 +139,16 @@ TEST(SpringNodeGather, VectorCopyIsTheScalarLoopBitForBit) {
   for (int p = 0; p < npairs; ++p)
     for (int d = 0; d < 3; ++d) pf[3 * p + d] = std::ldexp(U(rng), static_cast<int>(rng() % 40) - 20);
   pf[3 * 7] = -0.0;  // a signed zero
-  std::vector<std::int32_t> np(3 * nn);
-  for (auto& c : np) c = static_cast<std::int32_t>(rng() % (2 * (npairs + 1)));
+  std::vector<std::int32_t> c(3 * nn);
+  for (auto& x : c) x = static_cast<std::int32_t>(rng() % (2 * (npairs + 1)));
+  std::vector<std::int32_t> px;
+  std::vector<std::uint8_t> sa;
+  split_entries(c, px, sa);
   std::vector<double> fa(3 * nn), fb;
   for (auto& x : fa) x = U(rng);
   fb = fa;
-  spring_node_gather(0, nn, np.data(), pf.data(), fa.data(), false);
-  spring_node_gather(0, nn, np.data(), pf.data(), fb.data(), true);
+  spring_node_gather(0, nn, px.data(), sa.data(), pf.data(), fa.data(), false);
+  spring_node_gather(0, nn, px.data(), sa.data(), pf.data(), fb.data(), true);
   EXPECT_EQ(std::memcmp(fa.data(), fb.data(), fa.size() * sizeof(double)), 0);
 }
 
