@@ -238,6 +238,31 @@ constexpr int kElemBlock = 64;
 // Elements per lane pass of elements_elastic: its planes (64 x 32 doubles, 16 kB) stay in L1.
 constexpr int kElemLanes = 32;
 
+// Four doubles as one value (GCC's vector extension: AVX2 in the avx2 clones, SSE2 pairs in the
+// default ones), for the element pass's copies into its planes.
+typedef double v4d __attribute__((vector_size(32)));
+typedef long long v4i __attribute__((vector_size(32)));
+// (Returned by value: these are inlined into the clones, no call crosses the ABI that GCC's
+// -Wpsabi warns about, and the file is built with -Wno-psabi. By reference, the avx2 clone came
+// out 74 instructions per element-step longer.)
+inline v4d load4(const double* p) {
+  v4d r;
+  std::memcpy(&r, p, sizeof r);
+  return r;
+}
+inline void store4(double* p, v4d x) { std::memcpy(p, &x, sizeof x); }
+/// r[i][c] -> r[c][i].
+inline void transpose4(v4d r[4]) {
+  const v4d t0 = __builtin_shuffle(r[0], r[1], v4i{0, 4, 2, 6});  // a0 b0 a2 b2
+  const v4d t1 = __builtin_shuffle(r[0], r[1], v4i{1, 5, 3, 7});  // a1 b1 a3 b3
+  const v4d t2 = __builtin_shuffle(r[2], r[3], v4i{0, 4, 2, 6});  // c0 d0 c2 d2
+  const v4d t3 = __builtin_shuffle(r[2], r[3], v4i{1, 5, 3, 7});  // c1 d1 c3 d3
+  r[0] = __builtin_shuffle(t0, t2, v4i{0, 1, 4, 5});
+  r[1] = __builtin_shuffle(t1, t3, v4i{0, 1, 4, 5});
+  r[2] = __builtin_shuffle(t0, t2, v4i{2, 3, 6, 7});
+  r[3] = __builtin_shuffle(t1, t3, v4i{2, 3, 6, 7});
+}
+
 /// element_kernel on a block of concrete elements e0 .. e1 - 1 for the usual case: an element
 /// alive, not inverted, surely not eroded (erosion_bound.hpp) and whose trial stress
 /// mc_surely_elastic clears (elastic with the material law of Eq. 7: no principal stresses
@@ -362,12 +387,36 @@ __attribute__((target_clones("avx2", "default"))) void elements_elastic(
   double wp = 0, wdmp = 0;
   for (std::int64_t l0 = e0; l0 < e1; l0 += L) {
     const int n = static_cast<int>(std::min<std::int64_t>(L, e1 - l0));
-    for (int j = 0; j < n; ++j) {
+    // x0 + u and v, four elements at a time: each element's 12 values are 3 groups of 4
+    // components, one 4-double load each, transposed 4 x 4 into the planes (the scalar copy was
+    // 72 of the pass's 285 instructions per element-step; the sums are the scalar ones).
+    int j4 = 0;
+    for (; j4 + 4 <= n; j4 += 4) {
+      const std::int64_t e = l0 + j4;
+      for (int h = 0; h < 3; ++h) {
+        v4d rx[4], rv[4];
+        for (int i = 0; i < 4; ++i) {
+          const std::int64_t o = 12 * (e + i) + 4 * h;
+          rx[i] = load4(x0 + o) + load4(u + o);
+          rv[i] = load4(v + o);
+        }
+        transpose4(rx);
+        transpose4(rv);
+        for (int c = 0; c < 4; ++c) {
+          store4(in + (4 * h + c) * L + j4, rx[c]);
+          store4(in + (12 + 4 * h + c) * L + j4, rv[c]);
+        }
+      }
+    }
+    for (int j = j4; j < n; ++j) {
       const std::int64_t e = l0 + j;
       for (int q = 0; q < 12; ++q) {
         in[q * L + j] = x0[12 * e + q] + u[12 * e + q];
         in[(12 + q) * L + j] = v[12 * e + q];
       }
+    }
+    for (int j = 0; j < n; ++j) {
+      const std::int64_t e = l0 + j;
       if (eroding)
         for (int q = 0; q < 7; ++q) in[(24 + q) * L + j] = erosion_pre[8 * e + q];
       in[33 * L + j] = v0[e];
@@ -386,6 +435,16 @@ __attribute__((target_clones("avx2", "default"))) void elements_elastic(
       elements_elastic_lanes<false, true>(n, in, out, dt, beta, mc, ec);
     else
       elements_elastic_lanes<false, false>(n, in, out, dt, beta, mc, ec);
+    // The forces back, four elements at a time (the copy in, transposed back); the rest below.
+    for (int j = 0; j < j4; j += 4) {
+      const std::int64_t e = l0 + j;
+      for (int h = 0; h < 3; ++h) {
+        v4d r[4];
+        for (int c = 0; c < 4; ++c) r[c] = load4(out + (4 * h + c) * L + j);
+        transpose4(r);
+        for (int i = 0; i < 4; ++i) store4(f + 12 * (e + i) + 4 * h, r[i]);
+      }
+    }
     // Back into the elements; the work terms summed in the elements' order.
     for (int j = 0; j < n; ++j) {
       const std::int64_t e = l0 + j;
@@ -408,7 +467,8 @@ __attribute__((target_clones("avx2", "default"))) void elements_elastic(
                               out[15 * L + j], out[16 * L + j], out[17 * L + j]};
         sl = !mc_elastic_by_lode_bound(*mc, mcs[4 * e], mc->tension_cap(mcs[4 * e], mcs[4 * e + 1]), st);
       }
-      for (int q = 0; q < 12; ++q) f[12 * e + q] = out[q * L + j];
+      if (j >= j4)
+        for (int q = 0; q < 12; ++q) f[12 * e + q] = out[q * L + j];
       if (!sl)
         for (int q = 0; q < 6; ++q) sig[6 * e + q] = out[(12 + q) * L + j];
       slow[e - e0] = sl;
