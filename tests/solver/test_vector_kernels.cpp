@@ -23,15 +23,21 @@ template <class T>
 std::int64_t count_if_eq(const std::vector<T>& a, T v) {
   return std::count(a.begin(), a.end(), v);
 }
-}  // namespace
 
-TEST(VectorKernels, BitIdenticalToTheScalarLaw) {
+// A 30 mm concrete block (6 x 6 x 6 cells) and a 10 mm steel cube on it at velocity (m/s) into
+// it, the full model (no symmetry planes).
+Model steel_on_concrete(double velocity) {
   TetMesh mesh = test::box_mesh(6, 6, 6, {0, 0, -0.03}, {0.03, 0.03, 0}, Part::Target);
   test::append(mesh, test::box_mesh(2, 2, 2, {0.0, 0.0, 0}, {0.01, 0.01, 0.01}, Part::Projectile));
   ModelParams mp;
-  mp.velocity = 800;
+  mp.velocity = velocity;
   mp.quarter = false;
-  Model m = build_model(mesh, kConcrete, kSteel, mp);
+  return build_model(mesh, kConcrete, kSteel, mp);
+}
+}  // namespace
+
+TEST(VectorKernels, BitIdenticalToTheScalarLaw) {
+  Model m = steel_on_concrete(800);
   RunParams pv;
   pv.stop_at_rest = false;
   pv.rigid_projectile = true;  // a deformable steel cube this fast inverts its elements
@@ -98,12 +104,7 @@ TEST(VectorKernels, BitIdenticalToTheScalarLaw) {
 // not in the one for blocks without (where the flags read as 0 and a separated pair would pull
 // again). The nodes move at random, so every pair's increment is non-zero.
 TEST(VectorKernels, BlockWithOnlySeparatedPairsIsTheScalarLaw) {
-  TetMesh mesh = test::box_mesh(6, 6, 6, {0, 0, -0.03}, {0.03, 0.03, 0}, Part::Target);
-  test::append(mesh, test::box_mesh(2, 2, 2, {0.0, 0.0, 0}, {0.01, 0.01, 0.01}, Part::Projectile));
-  ModelParams mp;
-  mp.velocity = 0;
-  mp.quarter = false;
-  Model m = build_model(mesh, kConcrete, kSteel, mp);
+  Model m = steel_on_concrete(0);
   RunParams pv;
   pv.stop_at_rest = false;
   RunParams ps = pv;
