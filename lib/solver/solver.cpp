@@ -38,6 +38,20 @@ bool any_nonzero(const std::uint8_t* b, std::size_t n) {
   return acc != 0;
 }
 
+// Four doubles as one value (GCC's vector extension: AVX2 in the avx2 clones, SSE2 pairs in the
+// default ones), for the element pass's copies into its planes and the spring
+// kernel's work sums.
+typedef double v4d __attribute__((vector_size(32)));
+typedef long long v4i __attribute__((vector_size(32)));
+// (Returned by value: these are inlined into the clones, no call crosses the ABI that GCC's
+// -Wpsabi warns about, and the file is built with -Wno-psabi. By reference, the avx2 clone came
+// out 74 instructions per element-step longer.)
+inline v4d load4(const double* p) {
+  v4d r;
+  std::memcpy(&r, p, sizeof r);
+  return r;
+}
+inline void store4(double* p, v4d x) { std::memcpy(p, &x, sizeof x); }
 // Surfaces per block of the spring loop: the block's buffers (24 kB here and 6 kB in springs_intact)
 // stay in L1/L2; 64 and 256 measured no faster (bench/changes.md, session 8).
 constexpr int kSpringBlock = 128;
@@ -177,13 +191,17 @@ __attribute__((target_clones("avx2", "default"))) std::int64_t springs_intact(
   // The work terms in 4 partial sums (lane p mod 4), combined at the end. One chain in the pairs'
   // order, 384 dependent adds a block, was 10 % of this kernel's time (perf, session 8). The sum
   // regroups, so the history's work terms move in their last bits; no state depends on them.
-  double s4[4] = {0, 0, 0, 0}, d4[4] = {0, 0, 0, 0};
+  // As 4-double values: written as 4 scalar sums, GCC kept 8 scalar chains with shuffles, 76
+  // instructions per 16 pairs for 8 vector adds (18 per element-step on plain-1080, counts.sh).
+  v4d s4v = {0, 0, 0, 0}, d4v = {0, 0, 0, 0};
   int p = 0;
-  for (; p + 4 <= np; p += 4)
-    for (int l = 0; l < 4; ++l) {
-      s4[l] += wsb[p + l];
-      d4[l] += wdb[p + l];
-    }
+  for (; p + 4 <= np; p += 4) {
+    s4v += load4(wsb + p);
+    d4v += load4(wdb + p);
+  }
+  double s4[4], d4[4];
+  store4(s4, s4v);
+  store4(d4, d4v);
   for (; p < np; ++p) {
     s4[0] += wsb[p];
     d4[0] += wdb[p];
@@ -238,19 +256,6 @@ constexpr int kElemBlock = 64;
 // Elements per lane pass of elements_elastic: its planes (64 x 32 doubles, 16 kB) stay in L1.
 constexpr int kElemLanes = 32;
 
-// Four doubles as one value (GCC's vector extension: AVX2 in the avx2 clones, SSE2 pairs in the
-// default ones), for the element pass's copies into its planes.
-typedef double v4d __attribute__((vector_size(32)));
-typedef long long v4i __attribute__((vector_size(32)));
-// (Returned by value: these are inlined into the clones, no call crosses the ABI that GCC's
-// -Wpsabi warns about, and the file is built with -Wno-psabi. By reference, the avx2 clone came
-// out 74 instructions per element-step longer.)
-inline v4d load4(const double* p) {
-  v4d r;
-  std::memcpy(&r, p, sizeof r);
-  return r;
-}
-inline void store4(double* p, v4d x) { std::memcpy(p, &x, sizeof x); }
 /// r[i][c] -> r[c][i].
 inline void transpose4(v4d r[4]) {
   const v4d t0 = __builtin_shuffle(r[0], r[1], v4i{0, 4, 2, 6});  // a0 b0 a2 b2
