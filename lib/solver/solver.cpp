@@ -213,32 +213,35 @@ __attribute__((target_clones("avx2", "default"))) std::int64_t springs_intact(
 
 /// Central differences (Eq. 17-19) on n degrees of freedom: v += (f / m - alpha v) dt, u += v dt,
 /// with im = 1 / m per degree of freedom. One flat loop the compiler vectorises (AVX2 clone, no
-/// FMA: the scalar operations in their order). Returns 1 if a displacement is not finite
-/// (|u| <= max is false for inf and NaN); the caller locates it. vmax: raised to the largest
-/// |v| (the contact's candidate list needs a bound on how far the nodes move).
+/// FMA: the scalar operations in their order). Returns 1 if a velocity is not finite; the caller
+/// locates the node (its u is then not finite either: u + inf dt, u + NaN dt). vmax: raised to
+/// the largest |v| (the contact's candidate list needs a bound on how far the nodes move).
+/// The test for a non-finite state is on that largest |v|, not on every u (a finite u stays
+/// finite under a finite v dt unless it overflows past 1.8e308 m, which would show as an
+/// infinite force and velocity a step later): the test per u was 14 of the loop's 54
+/// instructions per element-step on plain-1080 (counts.sh).
 __attribute__((target_clones("avx2", "default"))) int integrate_dofs(
     std::int64_t n, const double* __restrict im, const double* __restrict f, double dt, double alpha,
     double* __restrict v, double* __restrict u, double* __restrict vmax) {
-  constexpr double big = std::numeric_limits<double>::max();
-  int bad = 0;
-  // The largest |v| as the largest bit pattern of |v| (non-negative doubles order as their bits):
-  // an integer max the vectoriser takes, where a floating-point one (NaN rules) stops it.
+  // The largest |v| as the largest bit pattern of |v| (non-negative doubles order as their bits,
+  // and above every finite one come +inf, then the NaNs): an integer max the vectoriser takes,
+  // where a floating-point one (NaN rules) stops it.
   std::int64_t vm = 0;
   for (std::int64_t j = 0; j < n; ++j) {
     const double vj = v[j] + (f[j] * im[j] - alpha * v[j]) * dt;
     v[j] = vj;
-    const double uj = u[j] + vj * dt;
-    u[j] = uj;
-    bad |= !(std::fabs(uj) <= big);
+    u[j] = u[j] + vj * dt;
     std::int64_t b;
     std::memcpy(&b, &vj, sizeof b);
     b &= std::numeric_limits<std::int64_t>::max();  // |vj|
     vm = b > vm ? b : vm;
   }
+  constexpr std::int64_t kInfBits = 0x7FF0000000000000;  // +inf
+  if (vm >= kInfBits) return 1;
   double a;
   std::memcpy(&a, &vm, sizeof a);
-  *vmax = std::max(*vmax, a);  // a NaN velocity is caught by bad (its u is NaN)
-  return bad;
+  *vmax = std::max(*vmax, a);
+  return 0;
 }
 
 // Block nodes per chunk of the spring forces' gather per node (the threads' unit of work).

@@ -122,18 +122,39 @@ constexpr SideMasks kSideMasks{};
 
 }  // namespace
 
+namespace {
+
+/// Node i's sum in lanes 0-2: 0 + F1 + F2 + F3 as the scalar loop adds them, each F with its sign
+/// bit flipped where node i is the pair's side a (lane 3: no use).
+inline v4d node_sum(std::int64_t i, const std::int32_t* pair_x, const std::uint8_t* side_a, const double* pair_force) {
+  const long long(*m)[4] = kSideMasks.m[side_a[i] & 7];
+  v4d acc = {0, 0, 0, 0};
+  for (int k = 0; k < 3; ++k) {
+    v4i mk;
+    std::memcpy(&mk, m[k], sizeof mk);
+    acc += (v4d)((v4i)load(pair_force + pair_x[3 * i + k]) ^ mk);
+  }
+  return acc;
+}
+
+}  // namespace
+
 void spring_node_gather(std::int64_t i0, std::int64_t i1, const std::int32_t* pair_x, const std::uint8_t* side_a,
                         const double* pair_force, double* f) {
-  for (std::int64_t i = i0; i < i1; ++i) {
-    // x, y, z of the sum in lanes 0-2: 0 + F1 + F2 + F3 as the scalar loop adds them, each F
-    // with its sign bit flipped where node i is the pair's side a.
-    const long long(*m)[4] = kSideMasks.m[side_a[i] & 7];
-    v4d acc = {0, 0, 0, 0};
-    for (int k = 0; k < 3; ++k) {
-      v4i mk;
-      std::memcpy(&mk, m[k], sizeof mk);
-      acc += (v4d)((v4i)load(pair_force + pair_x[3 * i + k]) ^ mk);  // lane 3 unused
-    }
+  std::int64_t i = i0;
+  // Four nodes at a time: their 12 forces f[3 i .. 3 i + 11] are 3 rows of 4, the sums shuffled
+  // into them (the same f + sum per component). One node at a time, each of its 3 components was a
+  // load, a lane extract, an add and a store: 30 of the 105 instructions per element-step.
+  for (; i + 4 <= i1; i += 4) {
+    const v4d a0 = node_sum(i, pair_x, side_a, pair_force), a1 = node_sum(i + 1, pair_x, side_a, pair_force),
+              a2 = node_sum(i + 2, pair_x, side_a, pair_force), a3 = node_sum(i + 3, pair_x, side_a, pair_force);
+    double* fi = f + 3 * i;
+    store(fi, load(fi) + __builtin_shuffle(a0, a1, v4i{0, 1, 2, 4}));          // x0 y0 z0 x1
+    store(fi + 4, load(fi + 4) + __builtin_shuffle(a1, a2, v4i{1, 2, 4, 5}));  // y1 z1 x2 y2
+    store(fi + 8, load(fi + 8) + __builtin_shuffle(a2, a3, v4i{2, 4, 5, 6}));  // z2 x3 y3 z3
+  }
+  for (; i < i1; ++i) {
+    const v4d acc = node_sum(i, pair_x, side_a, pair_force);
     f[3 * i] += acc[0];
     f[3 * i + 1] += acc[1];
     f[3 * i + 2] += acc[2];
