@@ -973,9 +973,14 @@ void Solver::spring_forces() {
       const int np = static_cast<int>(3 * (s1 - s0));
       // Gather: the current normal of the a-side face (the pair's faces stay close while the
       // springs hold) and each pair's relative displacement increment (solver/spring_gather.hpp).
-      spring_gather(SpringGatherIn{s0, s1, nvs, vsg, x0, u, v, sbr, dt}, SpringGatherOut{kB, nrm, dub, brk},
-                    !p_.scalar_kernels && spring_vec_ok_[b]);
       const std::int64_t p0 = 3 * s0;
+      // Only a pair broken but still paired (flag 1) can be a closed crack. memchr scans the
+      // block's flag bytes many at a time; the scalar scan of the doubles it replaces was 8 % of
+      // springs_intact's samples (perf). A block with no broken pair needs no flags in its planes.
+      const bool any_paired_broken = std::memchr(sbr + p0, 1, static_cast<std::size_t>(np)) != nullptr;
+      const bool any_broken = any_nonzero(sbr + p0, static_cast<std::size_t>(np));
+      spring_gather(SpringGatherIn{s0, s1, nvs, vsg, x0, u, v, sbr, dt},
+                    SpringGatherOut{kB, nrm, dub, any_broken ? brk : nullptr}, !p_.scalar_kernels && spring_vec_ok_[b]);
       double w[2] = {0, 0};
       std::int64_t nslow = np;
       if (p_.scalar_kernels)
@@ -983,12 +988,7 @@ void Solver::spring_forces() {
       else
         nslow = springs_intact(np, nrm, dub, pc + p0, npr, brk, tan_phi, a_damp, breakable, lost_close, sfn + p0, sfs + p0,
                        sfs + npr + p0, sfs + 2 * npr + p0, sdn + p0, sds + p0, sds + npr + p0,
-                       sds + 2 * npr + p0, slow, pf + 3 * p0, w,
-                       // Only a pair broken but still paired (flag 1) can be a closed crack. memchr
-                       // scans the block's flag bytes many at a time; the scalar scan of the
-                       // doubles it replaces was 8 % of springs_intact's samples (perf).
-                       std::memchr(sbr + p0, 1, static_cast<std::size_t>(np)) != nullptr,
-                       any_nonzero(sbr + p0, static_cast<std::size_t>(np)));
+                       sds + 2 * npr + p0, slow, pf + 3 * p0, w, any_paired_broken, any_broken);
       w_spring += w[0];
       w_damp += w[1];
       // The rest (broken, breaking or slipping pairs) through the full kernel; most blocks have

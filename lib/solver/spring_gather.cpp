@@ -36,7 +36,7 @@ void gather_scalar(const SpringGatherIn& in, const SpringGatherOut& out, std::in
         out.nrm[q + i * kB] = n[i];
         out.dub[q + i * kB] = (vb[i] - va[i]) * in.dt;
       }
-      out.brk[q] = in.sbr[3 * s + k];  // as a double (0, 1, 2): no byte lanes in the kernel
+      if (out.brk) out.brk[q] = in.sbr[3 * s + k];  // as a double (0, 1, 2): no byte lanes in the kernel
     }
   }
 }

@@ -27,7 +27,8 @@ struct SpringGatherIn {
 };
 
 /// The block's planes, kB doubles apart (pair q = 3 (s - s0) + k of the block): nrm (x, y, z: the
-/// unit normal of the pair's surface), dub (x, y, z: its increment), brk (its broken flag).
+/// unit normal of the pair's surface), dub (x, y, z: its increment), brk (its broken flag; nullptr:
+/// not written, for a block with no broken pair, whose kernel does not read the flags).
 struct SpringGatherOut {
   int stride = 0;  // kB
   double* nrm = nullptr;

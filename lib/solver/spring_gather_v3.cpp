@@ -51,8 +51,10 @@ void spring_gather4(const SpringGatherIn& in, const SpringGatherOut& out, std::i
   const v4d zero = {0, 0, 0, 0}, one = {1, 1, 1, 1};
   for (std::int64_t s = s0; s < s1; s += 4) {
     const std::uint32_t* g = vsg + 8 * s;  // surface s + j at g + 8 j
+    // One bounds test for the four surfaces but near the end (four were 5 instructions per element-step).
+    const bool all_ahead = s + 3 + kGatherAhead < in.nvs;
     for (int j = 0; j < 4; ++j)
-      if (s + j + kGatherAhead < in.nvs) {
+      if (all_ahead || s + j + kGatherAhead < in.nvs) {
         const std::uint32_t* ga = g + 8 * (j + kGatherAhead);
         __builtin_prefetch(v + ga[1]);
         __builtin_prefetch(v + ga[3]);
@@ -97,7 +99,8 @@ void spring_gather4(const SpringGatherIn& in, const SpringGatherOut& out, std::i
       store(out.dub + q0 + 4 * h, x);
       store(out.dub + q0 + 4 * h + kB, y);
       store(out.dub + q0 + 4 * h + 2 * kB, z);
-      // The broken flags of those 4 pairs, as doubles (0, 1, 2: exact).
+      // The broken flags of those 4 pairs, as doubles (0, 1, 2: exact), where the kernel reads them.
+      if (!out.brk) continue;
       std::int32_t b4;
       std::memcpy(&b4, in.sbr + 3 * s + 4 * h, sizeof b4);
       store(out.brk + q0 + 4 * h, (v4d)_mm256_cvtepi32_pd(_mm_cvtepu8_epi32(_mm_cvtsi32_si128(b4))));
