@@ -250,8 +250,8 @@ constexpr std::int64_t kNodeChunk = 1024;
 // Degrees of freedom per chunk of the integration (the threads' unit of work).
 constexpr std::int64_t kIntegrateChunk = 3 * 1024;
 
-// Symmetry faces between a prefetch of a face's node data and its use (symmetry_forces).
-constexpr std::size_t kSymAhead = 8;
+// Symmetry node pairs between a prefetch of a pair's node data and its use (symmetry_forces).
+constexpr std::size_t kSymAhead = 24;
 
 // Elements per block of the element loop (the vectorised pass, then the rest one by one).
 constexpr int kElemBlock = 64;
@@ -698,6 +698,19 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
   s_.sym_fn.assign(3 * m_.num_sym(), 0.0);
   s_.sym_dn.assign(3 * m_.num_sym(), 0.0);
   s_.sym_broken.assign(3 * m_.num_sym(), 0);
+  // Per symmetry node pair: its degree of freedom normal to the plane, and kn, T A / 3.
+  sym_dof_.resize(3 * m_.num_sym());
+  sym_const_.resize(6 * m_.num_sym());
+  for (std::size_t sf = 0; sf < m_.num_sym(); ++sf)
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t p = 3 * sf + k;
+      const std::int32_t nd = m_.sym_nodes[p];
+      if (nd < 0 || static_cast<std::size_t>(nd) >= nn || (m_.sym_axis[sf] != 0 && m_.sym_axis[sf] != 1))
+        throw InputError("model: symmetry face " + std::to_string(sf) + " has a node or axis out of range");
+      sym_dof_[p] = 3 * nd + m_.sym_axis[sf];
+      sym_const_[2 * p] = m_.sym_kn[sf];
+      sym_const_[2 * p + 1] = m_.concrete.tension * m_.sym_area[sf] / 3.0;
+    }
   s_.work.assign(kWorkCount, 0.0);
   s_.contact_fs.assign(3 * m_.num_concrete_nodes, 0.0);
   work_local_.assign(kWorkCount, 0.0);
@@ -850,7 +863,10 @@ void Solver::element_forces() {
                          beta, erode, s_.sig.data(), plastic ? &mc_ : nullptr, s_.mc.data(), ec, f, slow, w);
       w_elem += w[0];
       w_damp += w[1];
-      // The rest one by one: dead, eroding, inverted or possibly yielding elements.
+      // The rest one by one: dead, eroding, inverted or possibly yielding elements (most blocks
+      // have none: their flags are tested 8 at a time, where one at a time was 9.7 instructions
+      // per element-step on plain-1080, counts.sh).
+      if (!any_nonzero(slow, static_cast<std::size_t>(e1 - e0))) continue;
       for (std::int64_t e = e0; e < e1; ++e) {
         if (!slow[e - e0]) continue;
         double* fe = f + 12 * e;  // element e owns block nodes 4e .. 4e+3
@@ -1038,56 +1054,57 @@ void Solver::spring_forces() {
 void Solver::symmetry_forces() {
   // Symmetry semi-springs (Model::sym_nodes): the node pair with the mirror image opens by
   // 2 du_n and carries no shear; it fails in tension at T A like any virtual surface (Eq. 16).
-  const std::size_t nsym = m_.num_sym();
-  if (nsym == 0) return;
-  const double dt = dt_, beta = p_.beta / m_.params.spring_factor, T = m_.concrete.tension;
+  // One pass over the pairs (3 per face) with each one's degree of freedom 3 node + axis and its
+  // constants kn and T A / 3 laid out beside it (sym_dof_, sym_const_): 19.9 instructions per
+  // element-step on plain-1080 where the faces' node, axis and constants were looked up per face.
+  const std::size_t np = sym_dof_.size();
+  if (np == 0) return;
+  const double dt = dt_, beta = p_.beta / m_.params.spring_factor;
   const bool breakable = p_.breakable;
   double* f = f_.data();
   const double* v = s_.v.data();
+  const std::int32_t* dof = sym_dof_.data();
+  const double* kc = sym_const_.data();
+  double* sdn = s_.sym_dn.data();
+  double* sfn = s_.sym_fn.data();
+  std::uint8_t* sbr = s_.sym_broken.data();
   double w_spring = 0, w_damp = 0;
-  for (std::size_t s = 0; s < nsym; ++s) {
-    if (s + kSymAhead < nsym) {
+  for (std::size_t p = 0; p < np; ++p) {
+    if (p + kSymAhead < np) {
       // The faces' nodes are sparse in the node arrays (the blocks on the symmetry planes): the
       // loads of v waited for memory (18 % of this loop's samples on one instruction, perf).
-      const std::size_t sa = s + kSymAhead;
-      for (int k = 0; k < 3; ++k) {
-        const std::size_t o = 3 * static_cast<std::size_t>(m_.sym_nodes[3 * sa + k]) + m_.sym_axis[sa];
-        __builtin_prefetch(v + o);
-        __builtin_prefetch(f + o, 1);
-      }
+      __builtin_prefetch(v + dof[p + kSymAhead]);
+      __builtin_prefetch(f + dof[p + kSymAhead], 1);
     }
-    const int axis = m_.sym_axis[s];
-    const double kn = m_.sym_kn[s], TA = T * m_.sym_area[s] / 3.0;
-    for (int k = 0; k < 3; ++k) {
-      const std::size_t p = 3 * s + k;
-      const std::int32_t nd = m_.sym_nodes[p];
-      const double dopen = 2.0 * v[3 * nd + axis] * dt;
-      s_.sym_dn[p] += dopen;
-      double& fn = s_.sym_fn[p];
-      bool active = true;
-      if (!s_.sym_broken[p]) {
-        fn -= kn * dopen;
-        if (breakable && -fn >= TA) {
-          fn = 0.0;
-          s_.sym_broken[p] = 1;
-          active = false;
-        }
-      } else if (s_.sym_dn[p] < 0) {
-        // The crack closed: contact with the mirror image. The mirror node is exactly the
-        // node's image, so this pairing never goes astray: no node crosses the plane, broken
-        // or eroded.
-        fn = -kn * s_.sym_dn[p];
-      } else {
+    const std::int32_t o = dof[p];
+    const double kn = kc[2 * p], TA = kc[2 * p + 1];
+    const double dopen = 2.0 * v[o] * dt;
+    sdn[p] += dopen;
+    double fn = sfn[p];
+    bool active = true;
+    if (!sbr[p]) {
+      fn -= kn * dopen;
+      if (breakable && -fn >= TA) {
         fn = 0.0;
+        sbr[p] = 1;
         active = false;
       }
-      const double fd = active && dt > 0 ? -beta * kn * dopen / dt : 0.0;
-      // Compression pushes the node off the plane, into the quarter.
-      f[3 * nd + axis] += fn + fd;
-      // This quarter's share of the pair's work (the mirror does the other half).
-      w_spring -= 0.5 * fn * dopen;
-      w_damp -= 0.5 * fd * dopen;
+    } else if (sdn[p] < 0) {
+      // The crack closed: contact with the mirror image. The mirror node is exactly the
+      // node's image, so this pairing never goes astray: no node crosses the plane, broken
+      // or eroded.
+      fn = -kn * sdn[p];
+    } else {
+      fn = 0.0;
+      active = false;
     }
+    sfn[p] = fn;
+    const double fd = active && dt > 0 ? -beta * kn * dopen / dt : 0.0;
+    // Compression pushes the node off the plane, into the quarter.
+    f[o] += fn + fd;
+    // This quarter's share of the pair's work (the mirror does the other half).
+    w_spring -= 0.5 * fn * dopen;
+    w_damp -= 0.5 * fd * dopen;
   }
   work_local_[kWorkSpring] += w_spring;
   work_local_[kWorkDamp] += w_damp;

@@ -147,6 +147,8 @@ class Solver {
   /// (deterministic for any thread count).
   std::vector<std::int32_t> node_pairs_;
   std::vector<std::uint8_t> node_side_a_;
+  std::vector<std::int32_t> sym_dof_;     ///< per symmetry node pair: 3 node + axis (the plane's normal)
+  std::vector<double> sym_const_;         ///< per symmetry node pair: kn, T A / 3
   std::vector<std::int32_t> proj_nodes_;
   std::vector<std::int32_t> elem_vs_start_, elem_vs_;  ///< element -> virtual surfaces / symmetry faces
   std::vector<std::uint8_t> eroded_done_;
