@@ -37,6 +37,50 @@ double damped(double omega, double beta) {
   return omega / (std::sqrt(1.0 + xi * xi) - xi);
 }
 
+// Central differences (Eq. 17-19) on the n fibre nodes of a block: v += f im dt, u += v dt for
+// each component (u, v, f: 3 per node; im: 1 / m per node), the scalar operations in their order.
+// Four nodes at a time their 12 components are 3 rows of 4 doubles, with 1 / m shuffled into the
+// lanes of its node (AVX2 clone, no FMA: target "avx2" has none); written per node, GCC made 43
+// instructions a node of it in the baseline ISA this file is built for. Returns nonzero if some
+// u is not finite (|u| <= DBL_MAX is false for inf and NaN).
+__attribute__((target_clones("avx2", "default"))) std::int64_t advance_nodes(
+    int n, const double* __restrict im, const double* __restrict ff, double dt, double* __restrict vv,
+    double* __restrict uu) {
+  typedef double v4d __attribute__((vector_size(32)));
+  typedef std::int64_t v4i __attribute__((vector_size(32)));
+  const v4d vdt = {dt, dt, dt, dt}, big = {DBL_MAX, DBL_MAX, DBL_MAX, DBL_MAX};
+  v4i bad = {0, 0, 0, 0};
+  int p = 0;
+  for (; p + 4 <= n; p += 4) {
+    v4d m;
+    std::memcpy(&m, im + p, sizeof m);
+    const v4d mr[3] = {__builtin_shuffle(m, v4i{0, 0, 0, 1}), __builtin_shuffle(m, v4i{1, 1, 2, 2}),
+                       __builtin_shuffle(m, v4i{2, 3, 3, 3})};
+    for (int r = 0; r < 3; ++r) {
+      const std::size_t o = 3 * static_cast<std::size_t>(p) + 4 * r;
+      v4d v0, f0, u0;
+      std::memcpy(&v0, vv + o, sizeof v0);
+      std::memcpy(&f0, ff + o, sizeof f0);
+      std::memcpy(&u0, uu + o, sizeof u0);
+      const v4d vn = v0 + f0 * mr[r] * vdt;
+      const v4d un = u0 + vn * vdt;
+      std::memcpy(vv + o, &vn, sizeof vn);
+      std::memcpy(uu + o, &un, sizeof un);
+      const v4d au = (v4d)((v4i)un & (v4i){INT64_MAX, INT64_MAX, INT64_MAX, INT64_MAX});
+      bad |= ~(v4i)(au <= big);
+    }
+  }
+  std::int64_t nbad = (bad[0] | bad[1] | bad[2] | bad[3]) != 0;
+  for (; p < n; ++p)
+    for (int d = 0; d < 3; ++d) {
+      const std::size_t o = 3 * static_cast<std::size_t>(p) + d;
+      vv[o] = vv[o] + ff[o] * im[p] * dt;
+      uu[o] = uu[o] + vv[o] * dt;
+      nbad |= !(std::fabs(uu[o]) <= DBL_MAX);
+    }
+  return nbad;
+}
+
 // The arrays a block's gather reads (FiberCoupling::forces): the block nodes' velocities (3
 // per block node; element e owns the block nodes 4 e .. 4 e + 3), the element stresses (6 per
 // element), alive (per element, may be null), and per fibre node its insertion element, its 4
@@ -457,22 +501,8 @@ std::int64_t FiberCoupling::integrate_nodes(std::size_t k0, int nk, const double
   const double* im = inv_mass_.data();
   std::int64_t nbad = 0;
   if (driven_.empty()) {
-    // The usual case, straight-line (vectorised): v += f / m dt, u += v dt (Eq. 17-19).
-    for (int p = 0; p < nk; ++p) {
-      const std::size_t k = k0 + p;
-      const double mk = im[k];
-      const double v0 = vv[3 * k] + ff[3 * p] * mk * dt, v1 = vv[3 * k + 1] + ff[3 * p + 1] * mk * dt,
-                   v2 = vv[3 * k + 2] + ff[3 * p + 2] * mk * dt;
-      const double u0 = uu[3 * k] + v0 * dt, u1 = uu[3 * k + 1] + v1 * dt, u2 = uu[3 * k + 2] + v2 * dt;
-      vv[3 * k] = v0;
-      vv[3 * k + 1] = v1;
-      vv[3 * k + 2] = v2;
-      uu[3 * k] = u0;
-      uu[3 * k + 1] = u1;
-      uu[3 * k + 2] = u2;
-      // |u| <= DBL_MAX: finite (false for inf and NaN).
-      nbad += !((std::fabs(u0) <= DBL_MAX) & (std::fabs(u1) <= DBL_MAX) & (std::fabs(u2) <= DBL_MAX));
-    }
+    // The usual case: v += f / m dt, u += v dt (Eq. 17-19).
+    nbad = advance_nodes(nk, im + k0, ff, dt, vv + 3 * k0, uu + 3 * k0);
   } else {
     for (int p = 0; p < nk; ++p) {
       const std::size_t k = k0 + p;

@@ -122,7 +122,7 @@ class FiberCoupling {
   /// E A_f / l of segment s, as rod_params computes it (setup checks that it is the same).
   double rod_stiffness(std::size_t s) const { return rod_ea_ / fm_->seg_length[s]; }
   /// Central differences on the nk fibre nodes from k0 with their forces ff (3 per node, from
-  /// ff[0]); returns how many have a non-finite displacement.
+  /// ff[0]); returns nonzero if some node has a non-finite displacement.
   std::int64_t integrate_nodes(std::size_t k0, int nk, const double* ff, double dt);
   std::size_t scratch_stride_ = 0, scratch_flags_stride_ = 0;
   std::vector<double> scratch_;
