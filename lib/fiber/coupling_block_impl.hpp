@@ -1,4 +1,4 @@
-// The bodies of bonds_block, rods_block and node_forces_block (coupling_block.hpp), included
+// The bodies of node_planes_block, bonds_block, rods_block and node_forces_block (coupling_block.hpp), included
 // once per instruction set: coupling_block.cpp (baseline), coupling_block_v3.cpp (AVX2),
 // coupling_block_v4.cpp (AVX-512), each compiled with its -march and -ffp-contract=off
 // -fno-trapping-math -fno-math-errno (lib/fiber/CMakeLists.txt): no FMA (bit-identical to the
@@ -11,15 +11,56 @@
 // unconditional, and no type narrower than 8 bytes (a byte would make the vector length that of
 // a byte vector, 32 or 64 lanes, and the loop spill).
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "fiber/coupling_block.hpp"
 
 namespace cdem::fiber::CDEM_FIBER_BLOCK_NS {
 
+void node_planes_block(int n, const double* __restrict x0, const double* __restrict u, const double* __restrict v,
+                       double* __restrict xp, double* __restrict vp) {
+  // Four nodes at a time: their 12 values of an array are 3 rows of 4 doubles (x0 y0 z0 x1 | y1
+  // z1 x2 y2 | z2 x3 y3 z3), shuffled into x, y, z (GCC's vectoriser made 16 instructions a node
+  // of the plain loop). GCC vector types, written out here (no helpers in this file).
+  typedef double v4d __attribute__((vector_size(32)));
+  typedef long long v4i __attribute__((vector_size(32)));
+  // Rows r0 r1 r2 of 4 nodes into their x, y, z at out[k], out[k + n], out[k + 2 n].
+  const auto planes = [n](v4d r0, v4d r1, v4d r2, double* out, int k) {
+    const v4d X = __builtin_shuffle(__builtin_shuffle(r0, r1, v4i{0, 3, 6, 7}), r2, v4i{0, 1, 2, 5});
+    const v4d Y = __builtin_shuffle(__builtin_shuffle(r0, r1, v4i{1, 4, 7, 7}), r2, v4i{0, 1, 2, 6});
+    const v4d Z = __builtin_shuffle(__builtin_shuffle(r0, r1, v4i{2, 5, 5, 5}), r2, v4i{0, 1, 4, 7});
+    std::memcpy(out + k, &X, sizeof X);
+    std::memcpy(out + k + n, &Y, sizeof Y);
+    std::memcpy(out + k + 2 * n, &Z, sizeof Z);
+  };
+  int k = 0;
+  for (; k + 4 <= n; k += 4) {
+    const std::size_t o = 3 * static_cast<std::size_t>(k);
+    v4d a0, a1, a2, b0, b1, b2, w0, w1, w2;
+    std::memcpy(&a0, x0 + o, sizeof a0);
+    std::memcpy(&a1, x0 + o + 4, sizeof a1);
+    std::memcpy(&a2, x0 + o + 8, sizeof a2);
+    std::memcpy(&b0, u + o, sizeof b0);
+    std::memcpy(&b1, u + o + 4, sizeof b1);
+    std::memcpy(&b2, u + o + 8, sizeof b2);
+    std::memcpy(&w0, v + o, sizeof w0);
+    std::memcpy(&w1, v + o + 4, sizeof w1);
+    std::memcpy(&w2, v + o + 8, sizeof w2);
+    planes(a0 + b0, a1 + b1, a2 + b2, xp, k);
+    planes(w0, w1, w2, vp, k);
+  }
+  for (; k < n; ++k)
+    for (int d = 0; d < 3; ++d) {
+      xp[k + d * n] = x0[3 * k + d] + u[3 * k + d];
+      vp[k + d * n] = v[3 * k + d];
+    }
+}
+
 void bonds_block(
     int n, const double* __restrict due, const double* __restrict sigsum,
-    const double* __restrict vf, const double* __restrict axis, const double* __restrict area,
+    const double* __restrict vp, const double* __restrict axis, const double* __restrict area,
     const std::int64_t* __restrict skip, std::int64_t* __restrict pulled_out,
     const BondBlockConsts& c, const BondArrays& s, double* __restrict force,
     double* __restrict work) {
@@ -32,7 +73,7 @@ void bonds_block(
 #pragma omp simd
   for (int k = 0; k < n; ++k) {
     const double due0 = due[k], due1 = due[k + n], due2 = due[k + 2 * n];
-    const double duf0 = vf[3 * k] * dt, duf1 = vf[3 * k + 1] * dt, duf2 = vf[3 * k + 2] * dt;
+    const double duf0 = vp[k] * dt, duf1 = vp[k + n] * dt, duf2 = vp[k + 2 * n] * dt;
     const double sigma_m = sigsum[k] / 3.0;
     const double ar = area[k];
     const double kn = kna * ar, ks = ksa * ar;  // bond_params (Eq. 26)
@@ -77,16 +118,19 @@ void bonds_block(
 }
 
 void rods_block(
-    int np, const double* __restrict x0, const double* __restrict u, const double* __restrict vf,
-    const double* __restrict rest, const RodBlockConsts& c, std::int64_t* __restrict broken,
-    double* __restrict seg_n, double* __restrict fa, double* __restrict work) {
+    int np, int ns, const double* __restrict xp, const double* __restrict vp,
+    const double* __restrict rest, const RodBlockConsts& c,
+    std::int64_t* __restrict broken, double* __restrict seg_n, double* __restrict fa, double* __restrict work) {
   const double ea = c.ea, brk = c.breaking_force, dt = c.dt, bd = c.bd;
   const bool damp = bd > 0;
+  const double* __restrict xp1 = xp + ns;
+  const double* __restrict xp2 = xp + 2 * ns;
+  const double* __restrict vp1 = vp + ns;
+  const double* __restrict vp2 = vp + 2 * ns;
 #pragma omp simd
   for (int q = 0; q < np; ++q) {
-    const double xa0 = x0[3 * q] + u[3 * q], xa1 = x0[3 * q + 1] + u[3 * q + 1], xa2 = x0[3 * q + 2] + u[3 * q + 2];
-    const double xb0 = x0[3 * q + 3] + u[3 * q + 3], xb1 = x0[3 * q + 4] + u[3 * q + 4],
-                 xb2 = x0[3 * q + 5] + u[3 * q + 5];
+    const double xa0 = xp[q], xa1 = xp1[q], xa2 = xp2[q];
+    const double xb0 = xp[q + 1], xb1 = xp1[q + 1], xb2 = xp2[q + 1];
     // rod_force, with rod_params' E A / l.
     const double l0 = rest[q];
     const double stiff = ea / l0;
@@ -97,8 +141,8 @@ void rods_block(
     const bool on = !br & (len > 0);
     const double sc = nax / len;  // tension pulls a towards b
     double f0 = on ? sc * d0 : 0.0, f1 = on ? sc * d1 : 0.0, f2 = on ? sc * d2 : 0.0;
-    const double r0 = (vf[3 * q] - vf[3 * q + 3]) * dt, r1 = (vf[3 * q + 1] - vf[3 * q + 4]) * dt,
-                 r2 = (vf[3 * q + 2] - vf[3 * q + 5]) * dt;  // du_a - du_b
+    const double r0 = (vp[q] - vp[q + 1]) * dt, r1 = (vp1[q] - vp1[q + 1]) * dt,
+                 r2 = (vp2[q] - vp2[q + 1]) * dt;  // du_a - du_b
     // Extension rate along the rod resisted by beta E A / l.
     const double cd = -bd * stiff * (r0 * d0 + r1 * d1 + r2 * d2) / (len * len);
     const bool dmp = damp & on;

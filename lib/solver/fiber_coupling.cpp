@@ -300,7 +300,7 @@ void FiberCoupling::setup(const Model& m, double beta) {
   const std::size_t bn = static_cast<std::size_t>(block_fibres_) * npf_;
   node_pos_.resize(bn);
   for (std::size_t p = 0; p < bn; ++p) node_pos_[p] = static_cast<std::int64_t>(p % npf_);
-  scratch_stride_ = 14 * bn + 8;
+  scratch_stride_ = 20 * bn + 8;
   scratch_flags_stride_ = 3 * bn + 8;
   scratch_.clear();
   scratch_flags_.clear();
@@ -386,6 +386,8 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
     double* fa = wr + bn;
     double* segn = fa + 3 * bn;
     double* ffb = segn + bn;  // 3 per node of the block: its total force
+    double* xp = ffb + 3 * bn;  // the nodes' positions x0 + u, 3 planes of nk (node_planes_block)
+    double* vp = xp + 3 * bn;   // and their velocities
     std::int64_t* skip = scratch_flags_.data() + static_cast<std::size_t>(t) * scratch_flags_stride_;
     std::int64_t* pulled = skip + bn;
     std::int64_t* broken = pulled + bn;
@@ -408,13 +410,12 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
       // between consecutive nodes from the current positions (breakage in tension).
       const fiber::BondArrays bs{bond_fn_.data() + k0,
                                  {bond_fs_.data() + k0, bond_fs_.data() + nf + k0, bond_fs_.data() + 2 * nf + k0}};
-      fiber::bonds_block(nk, due, sigsum, v_.data() + 3 * k0, axis + 3 * k0, area + k0, skip, pulled, bc, bs,
-                         bf_.data() + 3 * k0, wb);
+      fiber::node_planes_block(nk, x0 + 3 * k0, u_.data() + 3 * k0, v_.data() + 3 * k0, xp, vp);
+      fiber::bonds_block(nk, due, sigsum, vp, axis + 3 * k0, area + k0, skip, pulled, bc, bs, bf_.data() + 3 * k0, wb);
       // Their reactions on the elements that only this thread's fibre nodes load.
       if (react_here)
         react_block(nk, bf_.data() + 3 * k0, wt + 4 * k0, elem + k0, slot_of_elem_.data(), react_acc_.data());
-      fiber::rods_block(np, x0 + 3 * k0, u_.data() + 3 * k0, v_.data() + 3 * k0, rod_rest_.data() + k0, rc,
-                        broken, segn, fa, wr);
+      fiber::rods_block(np, nk, xp, vp, rod_rest_.data() + k0, rc, broken, segn, fa, wr);
       // The nodes' total forces; then per fibre, in the order of the scalar loop, the work
       // (bonds, then rods), and the scalar rest: releases, the flags, the segments' forces.
       fiber::node_forces_block(nk, node_pos_.data(), nseg, bf_.data() + 3 * k0, fa, np, ffb);

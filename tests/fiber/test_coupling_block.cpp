@@ -26,6 +26,7 @@ CDEM_FIBER_DECLARE_BLOCK_COPY(v4)
 using namespace cdem::fiber;
 using BF = decltype(&cdem::fiber::v1::bonds_block);
 using RF = decltype(&cdem::fiber::v1::rods_block);
+using PF = decltype(&cdem::fiber::v1::node_planes_block);
 
 namespace {
 
@@ -36,7 +37,7 @@ struct Counts {
   long events = 0, breaks = 0, nz = 0;
 };
 
-Counts compare(BF bonds_block, RF rods_block) {
+Counts compare(PF node_planes_block, BF bonds_block, RF rods_block) {
   Counts out;
   int& bad = out.bad;
   long& events = out.events;
@@ -71,7 +72,17 @@ Counts compare(BF bonds_block, RF rods_block) {
       BondArrays ba{fn.data(), {fs.data(), fs.data() + n, fs.data() + 2 * n}};
       // The kernel keeps no cohesion: C_bar until pulled out, then 0 (as bond_update leaves it).
       auto coh = [&](int k) { return pulled[k] ? 0.0 : mat.bond_cohesion; };
-      bonds_block(n, due.data(), sigsum.data(), vf.data(), axis.data(), area.data(), skip.data(), pulled.data(), bc, ba, force.data(), work.data());
+      // The velocities as the kernels read them: 3 planes (and the positions, for the rods below).
+      std::vector<double> x0(3 * n), u(3 * n), xp(3 * n), vp(3 * n);
+      for (int k = 0; k < n; ++k) for (int d = 0; d < 3; ++d) { x0[3 * k + d] = (d == 0 ? k * 1e-2 : 0.0) + U(rng) * 1e-4; u[3 * k + d] = U(rng) * 1e-5 * scale; }
+      auto planes = [&] {
+        node_planes_block(n, x0.data(), u.data(), vf.data(), xp.data(), vp.data());
+        for (int k = 0; k < n; ++k)
+          for (int d = 0; d < 3; ++d)
+            if (!same(xp[k + d * n], x0[3 * k + d] + u[3 * k + d]) || !same(vp[k + d * n], vf[3 * k + d])) ++bad;
+      };
+      planes();
+      bonds_block(n, due.data(), sigsum.data(), vp.data(), axis.data(), area.data(), skip.data(), pulled.data(), bc, ba, force.data(), work.data());
       for (int k = 0; k < n; ++k) {
         BondState s = ref[k];
         if (skip[k]) {
@@ -101,9 +112,9 @@ Counts compare(BF bonds_block, RF rods_block) {
       // Rods: n nodes in a chain, random rest lengths, stretch around the breaking force.
       const double D = 0.5e-3, af = M_PI * D * D / 4.0;
       RodBlockConsts rc{mat.E * af, mat.tensile_strength * af, dt, bd};
-      std::vector<double> x0(3 * n), u(3 * n), rest(n), segn(n), fa(3 * n), wr(n);
+      std::vector<double> rest(n), segn(n), fa(3 * n), wr(n);
       std::vector<std::int64_t> broken(n);
-      for (int k = 0; k < n; ++k) { for (int d = 0; d < 3; ++d) { x0[3 * k + d] = (d == 0 ? k * 1e-2 : 0.0) + U(rng) * 1e-4; u[3 * k + d] = U(rng) * 1e-5 * scale; } broken[k] = P(rng) < 0.1; }
+      for (int k = 0; k < n; ++k) broken[k] = P(rng) < 0.1;
       for (int k = 0; k + 1 < n; ++k) {
         double dx[3]; for (int d = 0; d < 3; ++d) dx[d] = (x0[3*k+3+d] + u[3*k+3+d]) - (x0[3*k+d] + u[3*k+d]);
         const double len = std::sqrt(dx[0]*dx[0]+dx[1]*dx[1]+dx[2]*dx[2]);
@@ -111,8 +122,9 @@ Counts compare(BF bonds_block, RF rods_block) {
         if (k % 17 == 5) { for (int d = 0; d < 3; ++d) u[3 * k + 3 + d] = u[3 * k + d] - x0[3*k+3+d] + x0[3*k+d]; rest[k] = 1e-2; }  // zero length
       }
       rest[n - 1] = 1.0;
+      planes();  // u changed for the zero-length rods
       std::vector<std::int64_t> br0 = broken;
-      rods_block(n - 1, x0.data(), u.data(), vf.data(), rest.data(), rc, broken.data(), segn.data(), fa.data(), wr.data());
+      rods_block(n - 1, n, xp.data(), vp.data(), rest.data(), rc, broken.data(), segn.data(), fa.data(), wr.data());
       for (int q = 0; q + 1 < n; ++q) {
         const RodParams r = rod_params(mat, D, rest[q]);
         const double xa[3] = {x0[3*q] + u[3*q], x0[3*q+1] + u[3*q+1], x0[3*q+2] + u[3*q+2]};
@@ -137,8 +149,8 @@ Counts compare(BF bonds_block, RF rods_block) {
   return out;
 }
 
-void expect_bitwise(BF b, RF r) {
-  const Counts c = compare(b, r);
+void expect_bitwise(PF p, BF b, RF r) {
+  const Counts c = compare(p, b, r);
   EXPECT_EQ(c.bad, 0) << "values that differ from the scalar law";
   EXPECT_GT(c.events, 1000) << "the states must exercise pull-out";
   EXPECT_GT(c.breaks, 1000) << "the states must exercise breakage";
@@ -147,20 +159,20 @@ void expect_bitwise(BF b, RF r) {
 
 }  // namespace
 
-TEST(CouplingBlock, DispatchedCopyIsBitIdenticalToTheScalarLaw) { expect_bitwise(&bonds_block, &rods_block); }
+TEST(CouplingBlock, DispatchedCopyIsBitIdenticalToTheScalarLaw) { expect_bitwise(&node_planes_block, &bonds_block, &rods_block); }
 
-TEST(CouplingBlock, BaselineCopyIsBitIdenticalToTheScalarLaw) { expect_bitwise(&v1::bonds_block, &v1::rods_block); }
+TEST(CouplingBlock, BaselineCopyIsBitIdenticalToTheScalarLaw) { expect_bitwise(&v1::node_planes_block, &v1::bonds_block, &v1::rods_block); }
 
 #if CDEM_FIBER_BLOCK_X86
 TEST(CouplingBlock, Avx2CopyIsBitIdenticalToTheScalarLaw) {
   __builtin_cpu_init();
   if (!__builtin_cpu_supports("x86-64-v3")) GTEST_SKIP() << "no AVX2 on this CPU";
-  expect_bitwise(&v3::bonds_block, &v3::rods_block);
+  expect_bitwise(&v3::node_planes_block, &v3::bonds_block, &v3::rods_block);
 }
 
 TEST(CouplingBlock, Avx512CopyIsBitIdenticalToTheScalarLaw) {
   __builtin_cpu_init();
   if (!__builtin_cpu_supports("x86-64-v4")) GTEST_SKIP() << "no AVX-512 on this CPU";
-  expect_bitwise(&v4::bonds_block, &v4::rods_block);
+  expect_bitwise(&v4::node_planes_block, &v4::bonds_block, &v4::rods_block);
 }
 #endif
