@@ -705,7 +705,8 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
     for (int k = 0; k < 3; ++k) {
       const std::size_t p = 3 * sf + k;
       const std::int32_t nd = m_.sym_nodes[p];
-      if (nd < 0 || static_cast<std::size_t>(nd) >= nn || (m_.sym_axis[sf] != 0 && m_.sym_axis[sf] != 1))
+      if (nd < 0 || static_cast<std::size_t>(nd) >= nn || 3 * static_cast<std::int64_t>(nd) + 1 > INT32_MAX ||
+          (m_.sym_axis[sf] != 0 && m_.sym_axis[sf] != 1))
         throw InputError("model: symmetry face " + std::to_string(sf) + " has a node or axis out of range");
       sym_dof_[p] = 3 * nd + m_.sym_axis[sf];
       sym_const_[2 * p] = m_.sym_kn[sf];

@@ -123,10 +123,6 @@ struct SideMasks {
 };
 constexpr SideMasks kSideMasks{};
 
-}  // namespace
-
-namespace {
-
 /// Node i's sum in lanes 0-2: 0 + F1 + F2 + F3 as the scalar loop adds them, each F with its sign
 /// bit flipped where node i is the pair's side a (lane 3: no use).
 inline v4d node_sum(std::int64_t i, const std::int32_t* pair_x, const std::uint8_t* side_a, const double* pair_force) {
