@@ -26,7 +26,7 @@
 
 namespace {
 
-/// "1,2" -> {1, 2}; InputError for anything but a list of thread counts 1 .. 256.
+/// "1,2" -> {1, 2}; InputError for anything but a list of thread counts 1 .. kMaxThreads.
 std::vector<int> parse_threads(const std::string& list) {
   std::vector<int> t;
   std::stringstream ss(list);
@@ -39,8 +39,9 @@ std::vector<int> parse_threads(const std::string& list) {
     } catch (const std::exception&) {
       used = 0;
     }
-    if (item.empty() || used != item.size() || n < 1 || n > 256)
-      throw cdem::InputError("--threads-list: '" + item + "' is not a thread count from 1 to 256 (e.g. --threads-list 1,2)");
+    if (item.empty() || used != item.size() || n < 1 || n > cdem::kMaxThreads)
+      throw cdem::InputError("--threads-list: '" + item + "' is not a thread count from 1 to " +
+                             std::to_string(cdem::kMaxThreads) + " (e.g. --threads-list 1,2)");
     t.push_back(n);
   }
   if (t.empty()) throw cdem::InputError("--threads-list: no thread counts (e.g. --threads-list 1,2)");

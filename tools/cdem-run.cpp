@@ -2,6 +2,7 @@
 #include <omp.h>
 
 #include <cstdio>
+#include <string>
 
 #include "core/cli.hpp"
 #include "core/error.hpp"
@@ -25,7 +26,8 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "OpenMP threads (0: OMP_NUM_THREADS or all cores)");
   cdem::add_run_options(app, p);
   return cdem::run_tool(app, info, argc, argv, [&] {
-    cdem::require(threads >= 0 && threads <= 256, "--threads must be from 0 to 256 (0: OMP_NUM_THREADS or all cores)");
+    cdem::require(threads >= 0 && threads <= cdem::kMaxThreads, "--threads must be from 0 to " +
+                  std::to_string(cdem::kMaxThreads) + " (0: OMP_NUM_THREADS or all cores)");
     if (threads > 0) omp_set_num_threads(threads);
     cdem::h5::File in = cdem::h5::File::open(model_path);
     cdem::schema::require_kind(in, "model");

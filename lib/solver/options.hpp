@@ -8,4 +8,8 @@ namespace cdem {
 
 void add_run_options(CLI::App& app, RunParams& p);
 
+/// The most OpenMP threads cdem-run and cdem-bench accept (--threads, --threads-list): far above
+/// any core count here, and below what makes the per-thread buffers absurd.
+constexpr int kMaxThreads = 256;
+
 }  // namespace cdem

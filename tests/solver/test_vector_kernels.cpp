@@ -34,6 +34,17 @@ Model steel_on_concrete(double velocity) {
   mp.quarter = false;
   return build_model(mesh, kConcrete, kSteel, mp);
 }
+// Bit for bit (EXPECT_EQ on the vectors: exact equality of every double): the nodes' motion and
+// every node pair's state.
+void expect_same_motion_and_springs(const SolverState& a, const SolverState& b) {
+  EXPECT_EQ(a.u, b.u);
+  EXPECT_EQ(a.v, b.v);
+  EXPECT_EQ(a.sp_fn, b.sp_fn);
+  EXPECT_EQ(a.sp_fs, b.sp_fs);
+  EXPECT_EQ(a.sp_dn, b.sp_dn);
+  EXPECT_EQ(a.sp_ds, b.sp_ds);
+  EXPECT_EQ(a.sp_broken, b.sp_broken);
+}
 }  // namespace
 
 TEST(VectorKernels, BitIdenticalToTheScalarLaw) {
@@ -85,17 +96,11 @@ TEST(VectorKernels, BitIdenticalToTheScalarLaw) {
   EXPECT_LE(ss.scalar_counts()[0], 3000 * nce);
   EXPECT_GT(ss.scalar_counts()[0], 3000 * (nce - count_if_eq<std::uint8_t>(a.alive, 0)));
   EXPECT_EQ(ss.scalar_counts()[1], 3000 * static_cast<std::int64_t>(a.sp_broken.size()));
-  // Bit for bit (EXPECT_EQ on the vectors: exact equality of every double).
-  EXPECT_EQ(a.u, b.u);
-  EXPECT_EQ(a.v, b.v);
+  // Bit for bit, and the elements' state too.
+  expect_same_motion_and_springs(a, b);
   EXPECT_EQ(a.sig, b.sig);
   EXPECT_EQ(a.mc, b.mc);
   EXPECT_EQ(a.alive, b.alive);
-  EXPECT_EQ(a.sp_fn, b.sp_fn);
-  EXPECT_EQ(a.sp_fs, b.sp_fs);
-  EXPECT_EQ(a.sp_dn, b.sp_dn);
-  EXPECT_EQ(a.sp_ds, b.sp_ds);
-  EXPECT_EQ(a.sp_broken, b.sp_broken);
 }
 
 // A block of the spring loop (128 surfaces, 384 node pairs) whose only broken pairs are separated
@@ -137,11 +142,5 @@ TEST(VectorKernels, BlockWithOnlySeparatedPairsIsTheScalarLaw) {
   const SolverState& b = ss.state();
   EXPECT_EQ(a.sp_broken[1], 2);
   EXPECT_EQ(a.sp_fn[1], 0.0) << "a separated pair carries nothing";
-  EXPECT_EQ(a.u, b.u);
-  EXPECT_EQ(a.v, b.v);
-  EXPECT_EQ(a.sp_fn, b.sp_fn);
-  EXPECT_EQ(a.sp_fs, b.sp_fs);
-  EXPECT_EQ(a.sp_dn, b.sp_dn);
-  EXPECT_EQ(a.sp_ds, b.sp_ds);
-  EXPECT_EQ(a.sp_broken, b.sp_broken);
+  expect_same_motion_and_springs(a, b);
 }
