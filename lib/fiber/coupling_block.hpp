@@ -49,9 +49,9 @@ void node_planes_block(int n, const double* x0, const double* u, const double* v
 /// sig_xx + sig_yy + sig_zz of the element (sigma_m = sigsum / 3); vp (the fibre nodes'
 /// velocities, 3 planes of stride n: the increment is vp dt), axis (3 per node), area (A_bar).
 /// pulled_out[k]: BondState::pulled_out (0 or 1), in and out. A node with skip[k] != 0 (released)
-/// keeps its state and gets force 0 (its work is garbage). The others: state updated, force (3
-/// per node) = the spring force on the fibre node, work[k] = F . (du_f - sum_i w_i du_i) (the
-/// caller subtracts it, in its order).
+/// keeps its state and gets force 0 and work 0. The others: state updated, force (3 per node) =
+/// the spring force on the fibre node, work[k] = F . (du_f - sum_i w_i du_i) (the caller
+/// subtracts it, in its order).
 void bonds_block(int n, const double* due, const double* sigsum, const double* vp, const double* axis,
                  const double* area, const std::int64_t* skip, std::int64_t* pulled_out,
                  const BondBlockConsts& c, const BondArrays& s, double* force, double* work);

@@ -113,7 +113,7 @@ void bonds_block(
     force[3 * k] = keep ? 0.0 : F0;  // a released node: no insertion springs
     force[3 * k + 1] = keep ? 0.0 : F1;
     force[3 * k + 2] = keep ? 0.0 : F2;
-    work[k] = F0 * dd0 + F1 * dd1 + F2 * dd2;
+    work[k] = keep ? 0.0 : F0 * dd0 + F1 * dd1 + F2 * dd2;
   }
 }
 

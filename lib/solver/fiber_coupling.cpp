@@ -84,7 +84,7 @@ __attribute__((target_clones("avx2", "default"))) std::int64_t advance_nodes(
 // The arrays a block's gather reads (FiberCoupling::forces): the block nodes' velocities (3
 // per block node; element e owns the block nodes 4 e .. 4 e + 3), the element stresses (6 per
 // element), alive (per element, may be null), and per fibre node its insertion element, its 4
-// weights, its released and pulled-out flags; dt.
+// weights, its released flag; dt.
 struct BlockGather {
   const double* v;
   const double* sig;
@@ -92,63 +92,90 @@ struct BlockGather {
   const std::int32_t* elem;
   const double* wt;
   const std::uint8_t* released;
-  const std::uint8_t* pulled;
   double dt;
 };
 
 // Per fibre node k = k0 + p of a block (p < nk) what it needs of its insertion element e: its
 // increment at the node, sum_i w_i v_i dt (Eq. 23, interpolate_increment times dt), into 3
 // planes due[p + d nk]; sig_xx + sig_yy + sig_zz (sigma_m, Eq. 25) into sigsum[p]; skip[p] (1: the
-// node is released, or its element eroded) and pulled[p]. The element's data is a random access:
-// the element of the node kPrefetch ahead (up to node kend) is asked for.
+// node is released, or its element eroded). Returns nonzero if some node is skipped. The
+// element's data is a random access: the element of the node kPrefetch ahead (up to node kend)
+// is asked for.
 // The sum over the 4 nodes of the element is done for x, y, z at once (one 4-double load per
 // node, lane 3 unused; AVX2 clone): each lane does the scalar operations in their order (no FMA:
 // target "avx2" has none), so the increment is bit for bit that of the scalar form.
-__attribute__((target_clones("avx2", "default"))) void gather_block(
+__attribute__((target_clones("avx2", "default"))) std::int64_t gather_block(
     const BlockGather& g, std::size_t k0, int nk, std::size_t kend,
-    double* __restrict due, double* __restrict sigsum, std::int64_t* __restrict skip,
-    std::int64_t* __restrict pulled) {
+    double* __restrict due, double* __restrict sigsum, std::int64_t* __restrict skip) {
   typedef double v4d __attribute__((vector_size(32)));
   typedef std::int64_t v4i __attribute__((vector_size(32)));
   const double dt = g.dt;
-  // The pointers the per-node work uses, in registers (the stores through skip / pulled would
-  // otherwise make the compiler read them from g again at every node).
+  // The pointers the per-node work uses, in registers (the stores through skip would otherwise
+  // make the compiler read them from g again at every node).
   const double* __restrict v = g.v;
   const double* __restrict sig = g.sig;
   const std::uint8_t* __restrict alive = g.alive;
   const std::int32_t* __restrict elem = g.elem;
   const double* __restrict wt = g.wt;
   const std::uint8_t* __restrict released = g.released;
-  const std::uint8_t* __restrict pulled_in = g.pulled;
-  for (int p = 0; p < nk; ++p) {
-    const std::size_t k = k0 + p;
-    if (k + kPrefetch < kend) {
-      const std::size_t en = static_cast<std::size_t>(elem[k + kPrefetch]);
-      __builtin_prefetch(v + 12 * en);
-      __builtin_prefetch(v + 12 * en + 11);
-      __builtin_prefetch(sig + 6 * en);
-      __builtin_prefetch(sig + 6 * en + 2);
+  std::int64_t any = 0;
+  // The loop for the elements with and without alive flags, and for the nodes that ask for the
+  // element kPrefetch nodes ahead (those before pf_end: k + kPrefetch < kend) and the rest: the
+  // tests of alive and of the bound at every node were 5 of its 53 instructions.
+  const auto nodes = [&](auto with_alive, auto with_prefetch, int pa, int pb) __attribute__((always_inline)) {
+    for (int p = pa; p < pb; ++p) {
+      const std::size_t k = k0 + p;
+      if constexpr (decltype(with_prefetch)::value) {
+        const std::size_t en = static_cast<std::size_t>(elem[k + kPrefetch]);
+        __builtin_prefetch(v + 12 * en);
+        __builtin_prefetch(v + 12 * en + 11);
+        __builtin_prefetch(sig + 6 * en);
+        __builtin_prefetch(sig + 6 * en + 2);
+      }
+      const std::size_t e = static_cast<std::size_t>(elem[k]);
+      std::int64_t sk = released[k];
+      if constexpr (decltype(with_alive)::value) sk |= alive[e] == 0;
+      skip[p] = sk;
+      any |= sk;
+      // The element's 4 nodes' velocities, x y z in lanes 0-2: nodes 0-2 from 4-double loads
+      // at 0, 3, 6; node 3 from one at 8 (the element's last 4 values), moved down a lane.
+      const double* ve = v + 12 * e;
+      v4d a, b, c, d;
+      std::memcpy(&a, ve, sizeof a);
+      std::memcpy(&b, ve + 3, sizeof b);
+      std::memcpy(&c, ve + 6, sizeof c);
+      std::memcpy(&d, ve + 8, sizeof d);
+      d = __builtin_shuffle(d, v4i{1, 2, 3, 3});
+      const double* w = wt + 4 * k;
+      const v4d r = (((w[0] * a + w[1] * b) + w[2] * c) + w[3] * d) * dt;
+      due[p] = r[0];
+      due[p + nk] = r[1];
+      due[p + 2 * nk] = r[2];
+      const double* s6 = sig + 6 * e;
+      sigsum[p] = s6[0] + s6[1] + s6[2];
     }
-    const std::size_t e = static_cast<std::size_t>(elem[k]);
-    skip[p] = released[k] | static_cast<std::uint8_t>(alive && !alive[e]);
-    pulled[p] = pulled_in[k];
-    // The element's 4 nodes' velocities, x y z in lanes 0-2: nodes 0-2 from 4-double loads at
-    // 0, 3, 6; node 3 from one at 8 (the element's last 4 values), moved down a lane.
-    const double* ve = v + 12 * e;
-    v4d a, b, c, d;
-    std::memcpy(&a, ve, sizeof a);
-    std::memcpy(&b, ve + 3, sizeof b);
-    std::memcpy(&c, ve + 6, sizeof c);
-    std::memcpy(&d, ve + 8, sizeof d);
-    d = __builtin_shuffle(d, v4i{1, 2, 3, 3});
-    const double* w = wt + 4 * k;
-    const v4d r = (((w[0] * a + w[1] * b) + w[2] * c) + w[3] * d) * dt;
-    due[p] = r[0];
-    due[p + nk] = r[1];
-    due[p + 2 * nk] = r[2];
-    const double* s6 = sig + 6 * e;
-    sigsum[p] = s6[0] + s6[1] + s6[2];
+  };
+  const int pf_end = kend > k0 + kPrefetch ? static_cast<int>(std::min<std::size_t>(nk, kend - kPrefetch - k0)) : 0;
+  if (alive) {
+    nodes(std::true_type{}, std::true_type{}, 0, pf_end);
+    nodes(std::true_type{}, std::false_type{}, pf_end, nk);
+  } else {
+    nodes(std::false_type{}, std::true_type{}, 0, pf_end);
+    nodes(std::false_type{}, std::false_type{}, pf_end, nk);
   }
+  return any;
+}
+
+// The flags between the fibre arrays' bytes and the block kernels' int64 (0 or 1): n of them
+// (AVX2 clone: 4 bytes to 4 int64 in one instruction; one by one, in the tail loop, each was a
+// load, an extension and a store).
+__attribute__((target_clones("avx2", "default"))) void widen_flags(int n, const std::uint8_t* __restrict in,
+                                                                  std::int64_t* __restrict out) {
+  for (int p = 0; p < n; ++p) out[p] = in[p];
+}
+__attribute__((target_clones("avx2", "default"))) void narrow_flags(int n, const std::int64_t* __restrict in,
+                                                                   std::uint8_t* __restrict out) {
+  for (int p = 0; p < n; ++p) out[p] = static_cast<std::uint8_t>(in[p]);
 }
 
 // The reactions of a block's n fibre nodes on their insertion elements, -w_i F, summed per
@@ -157,30 +184,69 @@ __attribute__((target_clones("avx2", "default"))) void gather_block(
 // order. That is the order of the element's items (el_items_ holds them in ascending node order),
 // and each lane does the item gather's operations: the sums are bit for bit the gather's.
 // force: 3 per node (bonds_block's), w: 4 per node. The sums, 12 doubles an element, stay in the
-// cache; the item gather read each node's force a second time, at random, from memory.
+// cache; the item gather read each node's force a second time, at random, from memory. The force
+// of a node whose element is gathered after the loop (slot -1) goes to keep (3 per node), for
+// that gather.
 __attribute__((target_clones("avx2", "default"))) void react_block(
     int n, const double* __restrict force, const double* __restrict w, const std::int32_t* __restrict elem,
-    const std::int32_t* __restrict slot, double* __restrict acc) {
+    const std::int32_t* __restrict slot, double* __restrict acc, double* __restrict keep) {
   typedef double v4d __attribute__((vector_size(32)));
-  for (int p = 0; p < n; ++p) {
-    if (p + kReactAhead < n) {
-      const std::int32_t qa = slot[elem[p + kReactAhead]];
-      if (qa >= 0) {
-        __builtin_prefetch(acc + 12 * static_cast<std::size_t>(qa), 1);
-        __builtin_prefetch(acc + 12 * static_cast<std::size_t>(qa) + 11, 1);
+  // The nodes before n - kReactAhead ask for the sums of the node kReactAhead ahead; the rest
+  // (the bound tested once, not at every node).
+  const auto nodes = [&](auto with_prefetch, int pa, int pb) __attribute__((always_inline)) {
+    for (int p = pa; p < pb; ++p) {
+      if constexpr (decltype(with_prefetch)::value) {
+        const std::int32_t qa = slot[elem[p + kReactAhead]];
+        if (qa >= 0) {
+          __builtin_prefetch(acc + 12 * static_cast<std::size_t>(qa), 1);
+          __builtin_prefetch(acc + 12 * static_cast<std::size_t>(qa) + 11, 1);
+        }
+      }
+      const std::int32_t q = slot[elem[p]];
+      if (q < 0) {
+        for (int d = 0; d < 3; ++d) keep[3 * p + d] = force[3 * p + d];
+        continue;
+      }
+      v4d wv;
+      std::memcpy(&wv, w + 4 * p, sizeof wv);
+      double* a = acc + 12 * static_cast<std::size_t>(q);
+      for (int d = 0; d < 3; ++d) {
+        v4d ad;
+        std::memcpy(&ad, a + 4 * d, sizeof ad);
+        ad += force[3 * p + d] * wv;
+        std::memcpy(a + 4 * d, &ad, sizeof ad);
       }
     }
-    const std::int32_t q = slot[elem[p]];
-    if (q < 0) continue;
-    v4d wv;
-    std::memcpy(&wv, w + 4 * p, sizeof wv);
-    double* a = acc + 12 * static_cast<std::size_t>(q);
-    for (int d = 0; d < 3; ++d) {
-      v4d ad;
-      std::memcpy(&ad, a + 4 * d, sizeof ad);
-      ad += force[3 * p + d] * wv;
-      std::memcpy(a + 4 * d, &ad, sizeof ad);
-    }
+  };
+  const int pf_end = std::max(0, n - kReactAhead);
+  nodes(std::true_type{}, 0, pf_end);
+  nodes(std::false_type{}, pf_end, n);
+}
+
+// work - the bonds' work wb of each fibre's npf nodes, then its rods' wr (its npf - 1 node
+// pairs), fibre by fibre for nfl fibres of npf nodes: the order of the scalar loop. With npf a
+// constant (the cases have 3 nodes per fibre: 2 segments) the inner loops are straight code; with
+// npf a variable they were 13 instructions a node.
+template <int N>
+double subtract_fibre_work_n(double work, const double* wb, const double* wr, int nfl) {
+  for (int fl = 0; fl < nfl; ++fl, wb += N, wr += N) {
+    for (int j = 0; j < N; ++j) work -= wb[j];
+    for (int j = 0; j < N - 1; ++j) work -= wr[j];
+  }
+  return work;
+}
+double subtract_fibre_work(double work, const double* wb, const double* wr, int nfl, int npf) {
+  switch (npf) {
+    case 2: return subtract_fibre_work_n<2>(work, wb, wr, nfl);
+    case 3: return subtract_fibre_work_n<3>(work, wb, wr, nfl);
+    case 4: return subtract_fibre_work_n<4>(work, wb, wr, nfl);
+    case 5: return subtract_fibre_work_n<5>(work, wb, wr, nfl);
+    default:
+      for (int fl = 0; fl < nfl; ++fl, wb += npf, wr += npf) {
+        for (int j = 0; j < npf; ++j) work -= wb[j];
+        for (int j = 0; j < npf - 1; ++j) work -= wr[j];
+      }
+      return work;
   }
 }
 
@@ -252,8 +318,9 @@ void FiberCoupling::setup(const Model& m, double beta) {
   bond_pulled_.assign(nf_, b0.pulled_out);
   released_.assign(nf_, 0);
   for (std::size_t k = 0; k < nf_; ++k) inv_mass_[k] = 1.0 / fm.mass[k];
-  seg_broken_.assign(ns_, 0);
-  seg_n_.assign(ns_, 0.0);
+  pair_broken_.assign(nf_, 1);  // then 0 at every node that starts a segment
+  for (std::size_t s = 0; s < ns_; ++s) pair_broken_[pair_of(s)] = 0;
+  pair_n_.assign(nf_, 0.0);
   driven_.clear();
   drive_v_.clear();
 
@@ -300,7 +367,7 @@ void FiberCoupling::setup(const Model& m, double beta) {
   const std::size_t bn = static_cast<std::size_t>(block_fibres_) * npf_;
   node_pos_.resize(bn);
   for (std::size_t p = 0; p < bn; ++p) node_pos_[p] = static_cast<std::int64_t>(p % npf_);
-  scratch_stride_ = 20 * bn + 8;
+  scratch_stride_ = 21 * bn + 8;
   scratch_flags_stride_ = 3 * bn + 8;
   scratch_.clear();
   scratch_flags_.clear();
@@ -378,14 +445,15 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
     const std::size_t kend = static_cast<std::size_t>(fhi) * npf;
     const std::size_t bn = static_cast<std::size_t>(block_fibres_) * npf;  // nodes per block
     // Per block: bond work, due (3 planes of nk), sigma sum per node; per node pair: rod work,
-    // force on the first node (3 planes of np), axial force; per node, its total force; flags.
+    // force on the first node (3 planes of np); per node, its spring force and its total force;
+    // flags.
     double* wb = scratch_.data() + static_cast<std::size_t>(t) * scratch_stride_;
     double* due = wb + bn;
     double* sigsum = due + 3 * bn;
     double* wr = sigsum + bn;
     double* fa = wr + bn;
-    double* segn = fa + 3 * bn;
-    double* ffb = segn + bn;  // 3 per node of the block: its total force
+    double* fbk = fa + 3 * bn;  // 3 per node of the block: the spring force on it (bonds_block)
+    double* ffb = fbk + 3 * bn;  // 3 per node of the block: its total force
     double* xp = ffb + 3 * bn;  // the nodes' positions x0 + u, 3 planes of nk (node_planes_block)
     double* vp = xp + 3 * bn;   // and their velocities
     std::int64_t* skip = scratch_flags_.data() + static_cast<std::size_t>(t) * scratch_flags_stride_;
@@ -393,57 +461,52 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
     std::int64_t* broken = pulled + bn;
     for (std::int64_t fb = flo; fb < fhi; fb += block_fibres_) {
       const std::int64_t fe = std::min<std::int64_t>(fhi, fb + block_fibres_);
-      const std::size_t k0 = static_cast<std::size_t>(fb) * npf, s0 = static_cast<std::size_t>(fb) * nseg;
+      const std::size_t k0 = static_cast<std::size_t>(fb) * npf;
       const int nk = static_cast<int>((fe - fb) * npf), np = nk - 1;
       // What each node needs of its insertion element (gather_block). The fibre arrays
       // themselves are left to the hardware's stream prefetch: asking for the next block's share
       // of them here, 8 nodes at a time, made the fibre phase 14-20 % slower (bench/changes.md).
-      const BlockGather g{v, sig, alive, elem, wt, released_.data(), bond_pulled_.data(), dt};
-      gather_block(g, k0, nk, kend, due, sigsum, skip, pulled);
+      const BlockGather g{v, sig, alive, elem, wt, released_.data(), dt};
+      const bool any_skip = gather_block(g, k0, nk, kend, due, sigsum, skip) != 0;
       // Node pair (j, j + 1) of a fibre is its segment j; the pair (last node, next fibre's first)
-      // is none: broken, so that it is computed harmlessly, and ignored.
-      for (std::int64_t fl = 0; fl < fe - fb; ++fl) {
-        for (int j = 0; j < nseg; ++j) broken[fl * npf + j] = seg_broken_[s0 + fl * nseg + j];
-        broken[fl * npf + nseg] = 1;
-      }
+      // is none: broken for good in pair_broken_, so that it is computed harmlessly, and ignored.
+      widen_flags(nk, bond_pulled_.data() + k0, pulled);
+      widen_flags(nk, pair_broken_.data() + k0, broken);
       // Insertion springs S_n, S_s of each node against its element (Eq. 23-27), then the rods
       // between consecutive nodes from the current positions (breakage in tension).
       const fiber::BondArrays bs{bond_fn_.data() + k0,
                                  {bond_fs_.data() + k0, bond_fs_.data() + nf + k0, bond_fs_.data() + 2 * nf + k0}};
       fiber::node_planes_block(nk, x0 + 3 * k0, u_.data() + 3 * k0, v_.data() + 3 * k0, xp, vp);
-      fiber::bonds_block(nk, due, sigsum, vp, axis + 3 * k0, area + k0, skip, pulled, bc, bs, bf_.data() + 3 * k0, wb);
-      // Their reactions on the elements that only this thread's fibre nodes load.
+      fiber::bonds_block(nk, due, sigsum, vp, axis + 3 * k0, area + k0, skip, pulled, bc, bs, fbk, wb);
+      // Their reactions on the elements that only this thread's fibre nodes load; the forces of
+      // the others' nodes kept in bf_ for the gather after the loop (all of them if none is
+      // summed here, or if asked to record them).
       if (react_here)
-        react_block(nk, bf_.data() + 3 * k0, wt + 4 * k0, elem + k0, slot_of_elem_.data(), react_acc_.data());
-      fiber::rods_block(np, nk, xp, vp, rod_rest_.data() + k0, rc, broken, segn, fa, wr);
+        react_block(nk, fbk, wt + 4 * k0, elem + k0, slot_of_elem_.data(), react_acc_.data(), bf_.data() + 3 * k0);
+      if (!react_here || record_bf_) std::memcpy(bf_.data() + 3 * k0, fbk, 3 * sizeof(double) * nk);
+      fiber::rods_block(np, nk, xp, vp, rod_rest_.data() + k0, rc, broken, pair_n_.data() + k0, fa, wr);
       // The nodes' total forces; then per fibre, in the order of the scalar loop, the work
-      // (bonds, then rods), and the scalar rest: releases, the flags, the segments' forces.
-      fiber::node_forces_block(nk, node_pos_.data(), nseg, bf_.data() + 3 * k0, fa, np, ffb);
+      // (bonds, then rods), and the flags.
+      fiber::node_forces_block(nk, node_pos_.data(), nseg, fbk, fa, np, ffb);
       // The block's fibre nodes advance now (Eq. 17-19), while their forces, u and v are in the
       // cache: a block holds whole fibres, so no other block reads them this step, and nothing
       // after forces() in the step reads the fibres' u or v.
       nbad += integrate_nodes(k0, nk, ffb, dt);
-      for (std::int64_t fl = 0; fl < fe - fb; ++fl) {
-        const std::size_t p0 = static_cast<std::size_t>(fl) * npf;
-        for (int j = 0; j < npf; ++j) {
-          const std::size_t p = p0 + j, k = k0 + p;
-          bond_pulled_[k] = static_cast<std::uint8_t>(pulled[p]);
-          if (!skip[p]) {
-            work -= wb[p];
-          } else if (!released_[k]) {
+      narrow_flags(nk, pulled, bond_pulled_.data() + k0);
+      narrow_flags(np, broken, pair_broken_.data() + k0);  // pair nk - 1: a fibre's last node
+      // A skipped node's bond work is 0 (bonds_block), and work - (+0) is work, bit for bit: the
+      // sum is the one that left such nodes out.
+      work = subtract_fibre_work(work, wb, wr, static_cast<int>(fe - fb), npf);
+      if (any_skip)
+        for (int p = 0; p < nk; ++p) {
+          const std::size_t k = k0 + p;
+          if (skip[p] && !released_[k]) {
             // Released: no insertion springs from now on (the kernel gave it no force).
             released_[k] = 1;
             bond_fn_[k] = 0.0;
             for (int d = 0; d < 3; ++d) bond_fs_[d * nf + k] = 0.0;
           }
         }
-        for (int j = 0; j < nseg; ++j) {
-          const std::size_t q = p0 + j, s = s0 + static_cast<std::size_t>(fl) * nseg + j;
-          seg_broken_[s] = static_cast<std::uint8_t>(broken[q]);
-          seg_n_[s] = segn[q];
-          work -= wr[q];
-        }
-      }
     }
   }
   if (nbad > 0) {
@@ -545,8 +608,10 @@ double FiberCoupling::stored_energy() const {
     const fiber::BondParams b = bond_params(k);
     e += 0.5 * (s.fn * s.fn / b.kn + (s.fs[0] * s.fs[0] + s.fs[1] * s.fs[1] + s.fs[2] * s.fs[2]) / b.ks);
   }
-  for (std::size_t s = 0; s < ns_; ++s)
-    if (!seg_broken_[s]) e += 0.5 * seg_n_[s] * seg_n_[s] / rod_stiffness(s);
+  for (std::size_t s = 0; s < ns_; ++s) {
+    const std::size_t q = pair_of(s);
+    if (!pair_broken_[q]) e += 0.5 * pair_n_[q] * pair_n_[q] / rod_stiffness(s);
+  }
   return e;
 }
 
@@ -564,8 +629,17 @@ std::int64_t FiberCoupling::released() const {
 
 std::int64_t FiberCoupling::broken_segments() const {
   std::int64_t n = 0;
-  for (auto b : seg_broken_) n += b != 0;
+  for (std::size_t s = 0; s < ns_; ++s) n += pair_broken_[pair_of(s)] != 0;
   return n;
+}
+
+void FiberCoupling::segment_arrays(std::vector<std::uint8_t>& broken, std::vector<double>& force) const {
+  broken.resize(ns_);
+  force.resize(ns_);
+  for (std::size_t s = 0; s < ns_; ++s) {
+    broken[s] = pair_broken_[pair_of(s)];
+    force[s] = pair_n_[pair_of(s)];
+  }
 }
 
 void FiberCoupling::write_state(h5::File& f, const std::string& g) const {
@@ -581,12 +655,13 @@ void FiberCoupling::write_state(h5::File& f, const std::string& g) const {
   for (std::size_t k = 0; k < nf_; ++k) coh[k] = bond(k).cohesion;
   f.write(g + "/bond_cohesion", coh);
   f.write(g + "/pulled_out", bond_pulled_);
-  std::vector<double> bfv(3 * nf_);
-  for (std::size_t k = 0; k < nf_; ++k)
-    for (int d = 0; d < 3; ++d) bfv[3 * k + d] = bf_[3 * k + d];
-  f.write(g + "/bond_force", bfv, 3);
-  f.write(g + "/segment_broken", seg_broken_);
-  f.write(g + "/segment_force", seg_n_);
+  // (No bond forces: the step writes them before it reads them. Checkpoints of earlier versions
+  // have them; read_state ignores them.)
+  std::vector<std::uint8_t> brk;
+  std::vector<double> segn;
+  segment_arrays(brk, segn);
+  f.write(g + "/segment_broken", brk);
+  f.write(g + "/segment_force", segn);
   f.write(g + "/released", released_);
 }
 
@@ -610,12 +685,14 @@ void FiberCoupling::read_state(const h5::File& f, const std::string& g) {
   read("bond_fs", fsv, 3 * nf_);
   read("bond_cohesion", coh, nf_);
   read("pulled_out", pulled, nf_);
-  std::vector<double> bfv;
-  read("bond_force", bfv, 3 * nf_);
-  for (std::size_t k = 0; k < nf_; ++k)
-    for (int d = 0; d < 3; ++d) bf_[3 * k + d] = bfv[3 * k + d];
-  read("segment_broken", seg_broken_, ns_);
-  read("segment_force", seg_n_, ns_);
+  std::vector<std::uint8_t> brk;
+  std::vector<double> segn;
+  read("segment_broken", brk, ns_);
+  read("segment_force", segn, ns_);
+  for (std::size_t s = 0; s < ns_; ++s) {
+    pair_broken_[pair_of(s)] = brk[s];
+    pair_n_[pair_of(s)] = segn[s];
+  }
   // Checkpoints written before the release on erosion have no such column: none released.
   if (f.has(g + "/released")) read("released", released_, nf_);
   else released_.assign(nf_, 0);
@@ -641,8 +718,11 @@ void FiberCoupling::write_final(h5::File& f) const {
   f.write(fs::kFinalPulled, bond_pulled_);
   f.write(fs::kFinalFn, bond_fn_);
   f.write(fs::kFinalFs, fsv, 3);
-  f.write(fs::kFinalBroken, seg_broken_);
-  f.write(fs::kFinalSegN, seg_n_);
+  std::vector<std::uint8_t> brk;
+  std::vector<double> segn;
+  segment_arrays(brk, segn);
+  f.write(fs::kFinalBroken, brk);
+  f.write(fs::kFinalSegN, segn);
   f.write(fs::kFinalReleased, released_);
   f.set_attr(fs::kFinal, "pulled_out", pulled_out());
   f.set_attr(fs::kFinal, "released", released());

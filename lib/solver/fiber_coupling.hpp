@@ -69,10 +69,13 @@ class FiberCoupling {
   fiber::BondState bond(std::size_t k) const;  ///< a copy (the state is kept per component)
   /// K_n, K_s, A_bar, mu of fibre node k (from the material and A_bar: not stored per node).
   fiber::BondParams bond_params(std::size_t k) const { return fiber::bond_params(fm_->material, fm_->area[k]); }
-  /// Total spring force on fibre node k this step (its element's node i got -w_i times it), N.
+  /// Total spring force on fibre node k at the last forces() (its element's node i got -w_i times
+  /// it), N; kept for every node only after record_bond_forces(true) (the step itself needs it
+  /// only for the nodes of the elements gathered after the block loop).
   const double* bond_force(std::size_t k) const { return &bf_[3 * k]; }
-  double segment_force(std::size_t s) const { return seg_n_[s]; }  ///< axial N, tension +
-  bool segment_broken(std::size_t s) const { return seg_broken_[s] != 0; }
+  void record_bond_forces(bool on) { record_bf_ = on; }
+  double segment_force(std::size_t s) const { return pair_n_[pair_of(s)]; }  ///< axial N, tension +
+  bool segment_broken(std::size_t s) const { return pair_broken_[pair_of(s)] != 0; }
   /// Elements whose reactions forces() gathers after its block loop for the thread count of its
   /// last call (their fibre nodes belong to more than one thread's fibres); the others are summed
   /// in the loop.
@@ -88,7 +91,11 @@ class FiberCoupling {
   int npf_ = 0;  // nodes per fibre
   double beta_ = 0, omega_max_ = 0;
   std::vector<double> u_, v_;         // 3 per fibre node
-  std::vector<double> bf_;            // 3 per fibre node: spring force on the node this step
+  // 3 per fibre node: the spring force on the node this step, for the nodes whose element is
+  // gathered after the block loop (all of them with record_bf_). Written for every node, it was
+  // 48 B per node and step of traffic (the write and its line's read) that the step does not use.
+  std::vector<double> bf_;
+  bool record_bf_ = false;
   std::vector<double> inv_mass_;
   // Bond state (fiber::BondState) as structure of arrays for the block kernel: F_n, F_s (3 planes
   // of nf: component d of node k at d nf + k), C_bar, pulled out.
@@ -96,8 +103,15 @@ class FiberCoupling {
   double cohesion0_ = 0;  // C_bar of a node neither pulled out nor released (theirs is 0)
   std::vector<std::uint8_t> bond_pulled_;
   std::vector<std::uint8_t> released_;  // per fibre node: 1 once its insertion element is eroded
-  std::vector<std::uint8_t> seg_broken_;
-  std::vector<double> seg_n_;         // per segment: axial force of this step
+  // The rods per node pair q = (q, q + 1) of the fibre nodes, as the block kernel has them: the
+  // broken flag and the axial force of this step of segment j of a fibre at its node j; at each
+  // fibre's last node (no segment) broken 1 and force 0 for good. rods_block reads and writes
+  // them in place (per segment, they were a copy in and out per block). pair_of(s): segment s.
+  std::vector<std::uint8_t> pair_broken_;
+  std::vector<double> pair_n_;
+  std::size_t pair_of(std::size_t s) const { return s + s / static_cast<std::size_t>(npf_ - 1); }
+  /// The segments' broken flags and axial forces, per segment (the files' layout).
+  void segment_arrays(std::vector<std::uint8_t>& broken, std::vector<double>& force) const;
   // Elements holding fibre nodes and, per element, its fibre nodes (CSR): the reactions are
   // summed per element in this order, so no two threads add to one block node.
   std::vector<std::int32_t> el_, el_start_, el_items_;

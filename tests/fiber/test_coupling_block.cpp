@@ -88,6 +88,7 @@ Counts compare(PF node_planes_block, BF bonds_block, RF rods_block) {
         if (skip[k]) {
           if (!same(fn[k], s.fn) || pulled[k] != s.pulled_out || !same(coh(k), s.cohesion)) ++bad;
           for (int d = 0; d < 3; ++d) if (!same(force[3 * k + d], 0.0)) ++bad;
+          if (!same(work[k], 0.0)) ++bad;  // the caller subtracts it: +0, so it counts nothing
           continue;
         }
         const double due_k[3] = {due[k], due[k + n], due[k + 2 * n]};

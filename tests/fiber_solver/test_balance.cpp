@@ -57,6 +57,7 @@ TEST(FiberSolver, UnloadedReinforcedBlockStaysAtRest) {
   p.stop_at_rest = false;
   Solver s(m, p);
   ASSERT_TRUE(s.fibers().active());
+  s.fibers().record_bond_forces(true);  // every node's, for the check below
   for (int k = 0; k < 1000; ++k) s.step();
   const FiberCoupling& fc = s.fibers();
   EXPECT_LT(max_speed(s.state().v), 1e-9) << "block nodes";

@@ -150,6 +150,7 @@ TEST(FiberSolver, ErodedInsertionElementReleasesItsFibreNode) {
   const Model& m = c.model;
   FiberCoupling fc;
   fc.setup(m, 0.0);
+  fc.record_bond_forces(true);  // node 0's, for the check below
   const std::size_t nn = m.num_nodes(), ne = m.num_elems();
   std::vector<double> u(3 * nn, 0.0), v(3 * nn, 0.0), sig(6 * ne, 0.0), f(3 * nn, 0.0);
   std::vector<std::uint8_t> alive(ne, 1);
