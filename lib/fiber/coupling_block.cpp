@@ -40,19 +40,19 @@ int level() {
 #define CDEM_FIBER_BLOCK_CALL(f, ...) return v1::f(__VA_ARGS__);
 #endif
 
-void node_planes_block(int n, const double* x0, const double* u, const double* v, double* xp, double* vp) {
-  CDEM_FIBER_BLOCK_CALL(node_planes_block, n, x0, u, v, xp, vp)
+void positions_block(int n, const double* x0, const double* u, std::size_t s, double* xp) {
+  CDEM_FIBER_BLOCK_CALL(positions_block, n, x0, u, s, xp)
 }
 
 void bonds_block(int n, const double* due, const double* sigsum, const double* vp, const double* axis,
-                 const double* area, const std::int64_t* skip, std::int64_t* pulled_out,
+                 std::size_t ps, const double* area, const std::int64_t* skip, std::int64_t* pulled_out,
                  const BondBlockConsts& c, const BondArrays& s, double* force, double* work) {
-  CDEM_FIBER_BLOCK_CALL(bonds_block, n, due, sigsum, vp, axis, area, skip, pulled_out, c, s, force, work)
+  CDEM_FIBER_BLOCK_CALL(bonds_block, n, due, sigsum, vp, axis, ps, area, skip, pulled_out, c, s, force, work)
 }
 
-void rods_block(int np, int ns, const double* xp, const double* vp, const double* rest,
+void rods_block(int np, int ns, const double* xp, const double* vp, std::size_t vs, const double* rest,
                 const RodBlockConsts& c, std::int64_t* broken, double* seg_n, double* fa, double* work) {
-  CDEM_FIBER_BLOCK_CALL(rods_block, np, ns, xp, vp, rest, c, broken, seg_n, fa, work)
+  CDEM_FIBER_BLOCK_CALL(rods_block, np, ns, xp, vp, vs, rest, c, broken, seg_n, fa, work)
 }
 
 void node_forces_block(int n, const std::int64_t* pos, std::int64_t last, const double* force,

@@ -1,4 +1,4 @@
-// The bodies of node_planes_block, bonds_block, rods_block and node_forces_block (coupling_block.hpp), included
+// The bodies of positions_block, bonds_block, rods_block and node_forces_block (coupling_block.hpp), included
 // once per instruction set: coupling_block.cpp (baseline), coupling_block_v3.cpp (AVX2),
 // coupling_block_v4.cpp (AVX-512), each compiled with its -march and -ffp-contract=off
 // -fno-trapping-math -fno-math-errno (lib/fiber/CMakeLists.txt): no FMA (bit-identical to the
@@ -19,48 +19,15 @@
 
 namespace cdem::fiber::CDEM_FIBER_BLOCK_NS {
 
-void node_planes_block(int n, const double* __restrict x0, const double* __restrict u, const double* __restrict v,
-                       double* __restrict xp, double* __restrict vp) {
-  // Four nodes at a time: their 12 values of an array are 3 rows of 4 doubles (x0 y0 z0 x1 | y1
-  // z1 x2 y2 | z2 x3 y3 z3), shuffled into x, y, z (GCC's vectoriser made 16 instructions a node
-  // of the plain loop). GCC vector types, written out here (no helpers in this file).
-  typedef double v4d __attribute__((vector_size(32)));
-  typedef long long v4i __attribute__((vector_size(32)));
-  // Rows r0 r1 r2 of 4 nodes into their x, y, z at out[k], out[k + n], out[k + 2 n].
-  const auto planes = [n](v4d r0, v4d r1, v4d r2, double* out, int k) {
-    const v4d X = __builtin_shuffle(__builtin_shuffle(r0, r1, v4i{0, 3, 6, 7}), r2, v4i{0, 1, 2, 5});
-    const v4d Y = __builtin_shuffle(__builtin_shuffle(r0, r1, v4i{1, 4, 7, 7}), r2, v4i{0, 1, 2, 6});
-    const v4d Z = __builtin_shuffle(__builtin_shuffle(r0, r1, v4i{2, 5, 5, 5}), r2, v4i{0, 1, 4, 7});
-    std::memcpy(out + k, &X, sizeof X);
-    std::memcpy(out + k + n, &Y, sizeof Y);
-    std::memcpy(out + k + 2 * n, &Z, sizeof Z);
-  };
-  int k = 0;
-  for (; k + 4 <= n; k += 4) {
-    const std::size_t o = 3 * static_cast<std::size_t>(k);
-    v4d a0, a1, a2, b0, b1, b2, w0, w1, w2;
-    std::memcpy(&a0, x0 + o, sizeof a0);
-    std::memcpy(&a1, x0 + o + 4, sizeof a1);
-    std::memcpy(&a2, x0 + o + 8, sizeof a2);
-    std::memcpy(&b0, u + o, sizeof b0);
-    std::memcpy(&b1, u + o + 4, sizeof b1);
-    std::memcpy(&b2, u + o + 8, sizeof b2);
-    std::memcpy(&w0, v + o, sizeof w0);
-    std::memcpy(&w1, v + o + 4, sizeof w1);
-    std::memcpy(&w2, v + o + 8, sizeof w2);
-    planes(a0 + b0, a1 + b1, a2 + b2, xp, k);
-    planes(w0, w1, w2, vp, k);
-  }
-  for (; k < n; ++k)
-    for (int d = 0; d < 3; ++d) {
-      xp[k + d * n] = x0[3 * k + d] + u[3 * k + d];
-      vp[k + d * n] = v[3 * k + d];
-    }
+void positions_block(int n, const double* __restrict x0, const double* __restrict u, std::size_t s,
+                     double* __restrict xp) {
+  for (int d = 0; d < 3; ++d)
+    for (int k = 0; k < n; ++k) xp[k + d * n] = x0[k + d * s] + u[k + d * s];
 }
 
 void bonds_block(
     int n, const double* __restrict due, const double* __restrict sigsum,
-    const double* __restrict vp, const double* __restrict axis, const double* __restrict area,
+    const double* __restrict vp, const double* __restrict axis, std::size_t ps, const double* __restrict area,
     const std::int64_t* __restrict skip, std::int64_t* __restrict pulled_out,
     const BondBlockConsts& c, const BondArrays& s, double* __restrict force,
     double* __restrict work) {
@@ -73,11 +40,11 @@ void bonds_block(
 #pragma omp simd
   for (int k = 0; k < n; ++k) {
     const double due0 = due[k], due1 = due[k + n], due2 = due[k + 2 * n];
-    const double duf0 = vp[k] * dt, duf1 = vp[k + n] * dt, duf2 = vp[k + 2 * n] * dt;
+    const double duf0 = vp[k] * dt, duf1 = vp[k + ps] * dt, duf2 = vp[k + 2 * ps] * dt;
     const double sigma_m = sigsum[k] / 3.0;
     const double ar = area[k];
     const double kn = kna * ar, ks = ksa * ar;  // bond_params (Eq. 26)
-    const double p0 = axis[3 * k], p1 = axis[3 * k + 1], p2 = axis[3 * k + 2];
+    const double p0 = axis[k], p1 = axis[k + ps], p2 = axis[k + 2 * ps];
     // bond_update (Eq. 24-27).
     const double dd0 = duf0 - due0, dd1 = duf1 - due1, dd2 = duf2 - due2;
     const double ddn = p0 * dd0 + p1 * dd1 + p2 * dd2;
@@ -110,23 +77,23 @@ void bonds_block(
     sf1[k] = keep ? a1 : fs1;
     sf2[k] = keep ? a2 : fs2;
     pulled_out[k] = keep ? pul_old : static_cast<std::int64_t>(pulled);
-    force[3 * k] = keep ? 0.0 : F0;  // a released node: no insertion springs
-    force[3 * k + 1] = keep ? 0.0 : F1;
-    force[3 * k + 2] = keep ? 0.0 : F2;
+    force[k] = keep ? 0.0 : F0;  // a released node: no insertion springs
+    force[k + n] = keep ? 0.0 : F1;
+    force[k + 2 * n] = keep ? 0.0 : F2;
     work[k] = keep ? 0.0 : F0 * dd0 + F1 * dd1 + F2 * dd2;
   }
 }
 
 void rods_block(
-    int np, int ns, const double* __restrict xp, const double* __restrict vp,
+    int np, int ns, const double* __restrict xp, const double* __restrict vp, std::size_t vs,
     const double* __restrict rest, const RodBlockConsts& c,
     std::int64_t* __restrict broken, double* __restrict seg_n, double* __restrict fa, double* __restrict work) {
   const double ea = c.ea, brk = c.breaking_force, dt = c.dt, bd = c.bd;
   const bool damp = bd > 0;
   const double* __restrict xp1 = xp + ns;
   const double* __restrict xp2 = xp + 2 * ns;
-  const double* __restrict vp1 = vp + ns;
-  const double* __restrict vp2 = vp + 2 * ns;
+  const double* __restrict vp1 = vp + vs;
+  const double* __restrict vp2 = vp + 2 * vs;
 #pragma omp simd
   for (int q = 0; q < np; ++q) {
     const double xa0 = xp[q], xa1 = xp1[q], xa2 = xp2[q];
@@ -161,23 +128,27 @@ void rods_block(
 void node_forces_block(int n, const std::int64_t* __restrict pos, std::int64_t last,
                        const double* __restrict force, const double* __restrict fa, int np,
                        double* __restrict ff) {
+  const double* __restrict fo0 = force;
+  const double* __restrict fo1 = force + n;
+  const double* __restrict fo2 = force + 2 * n;
   const double* __restrict fa0 = fa;
   const double* __restrict fa1 = fa + np;
   const double* __restrict fa2 = fa + 2 * np;
+  double* __restrict o0 = ff;
+  double* __restrict o1 = ff + n;
+  double* __restrict o2 = ff + 2 * n;
 #pragma omp simd
   for (int k = 1; k < n; ++k) {
     // In segment order: segment j - 1 (node k its second node), then segment j (its first).
     const bool prev = pos[k] != 0, next = pos[k] != last;
-    const double F0 = force[3 * k], F1 = force[3 * k + 1], F2 = force[3 * k + 2];
-    const double t0 = prev ? F0 - fa0[k - 1] : F0, t1 = prev ? F1 - fa1[k - 1] : F1,
-                 t2 = prev ? F2 - fa2[k - 1] : F2;
-    const double g0 = fa0[k], g1 = fa1[k], g2 = fa2[k];
-    ff[3 * k] = next ? t0 + g0 : t0;
-    ff[3 * k + 1] = next ? t1 + g1 : t1;
-    ff[3 * k + 2] = next ? t2 + g2 : t2;
+    const double t0 = prev ? fo0[k] - fa0[k - 1] : fo0[k], t1 = prev ? fo1[k] - fa1[k - 1] : fo1[k],
+                 t2 = prev ? fo2[k] - fa2[k - 1] : fo2[k];
+    o0[k] = next ? t0 + fa0[k] : t0;
+    o1[k] = next ? t1 + fa1[k] : t1;
+    o2[k] = next ? t2 + fa2[k] : t2;
   }
   // Node 0 starts its fibre.
-  for (int d = 0; d < 3 && n > 0; ++d) ff[d] = pos[0] != last ? force[d] + fa[d * np] : force[d];
+  for (int d = 0; d < 3 && n > 0; ++d) ff[d * n] = pos[0] != last ? force[d * n] + fa[d * np] : force[d * n];
 }
 
 }  // namespace cdem::fiber::CDEM_FIBER_BLOCK_NS

@@ -38,31 +38,29 @@ double damped(double omega, double beta) {
 }
 
 // Central differences (Eq. 17-19) on the n fibre nodes of a block: v += f im dt, u += v dt for
-// each component (u, v, f: 3 per node; im: 1 / m per node), the scalar operations in their order.
-// Four nodes at a time their 12 components are 3 rows of 4 doubles, with 1 / m shuffled into the
-// lanes of its node (AVX2 clone, no FMA: target "avx2" has none); written per node, GCC made 43
-// instructions a node of it in the baseline ISA this file is built for. Returns nonzero if some
+// each component, the scalar operations in their order. ff: 3 planes of stride n; vv, uu: 3
+// planes of stride s (the fibre arrays', from the block's first node); im: 1 / m per node. Four
+// nodes of a plane at a time (AVX2 clone, no FMA: target "avx2" has none). Returns nonzero if some
 // u is not finite (|u| <= DBL_MAX is false for inf and NaN).
 __attribute__((target_clones("avx2", "default"))) std::int64_t advance_nodes(
-    int n, const double* __restrict im, const double* __restrict ff, double dt, double* __restrict vv,
-    double* __restrict uu) {
+    int n, const double* __restrict im, const double* __restrict ff, double dt, std::size_t s,
+    double* __restrict vv, double* __restrict uu) {
   typedef double v4d __attribute__((vector_size(32)));
   typedef std::int64_t v4i __attribute__((vector_size(32)));
   const v4d vdt = {dt, dt, dt, dt}, big = {DBL_MAX, DBL_MAX, DBL_MAX, DBL_MAX};
   v4i bad = {0, 0, 0, 0};
+  // Four nodes at a time, their 1 / m loaded once for the 3 planes.
   int p = 0;
   for (; p + 4 <= n; p += 4) {
     v4d m;
     std::memcpy(&m, im + p, sizeof m);
-    const v4d mr[3] = {__builtin_shuffle(m, v4i{0, 0, 0, 1}), __builtin_shuffle(m, v4i{1, 1, 2, 2}),
-                       __builtin_shuffle(m, v4i{2, 3, 3, 3})};
-    for (int r = 0; r < 3; ++r) {
-      const std::size_t o = 3 * static_cast<std::size_t>(p) + 4 * r;
+    for (int d = 0; d < 3; ++d) {
+      const std::size_t o = d * s + p;
       v4d v0, f0, u0;
       std::memcpy(&v0, vv + o, sizeof v0);
-      std::memcpy(&f0, ff + o, sizeof f0);
+      std::memcpy(&f0, ff + static_cast<std::size_t>(d) * n + p, sizeof f0);
       std::memcpy(&u0, uu + o, sizeof u0);
-      const v4d vn = v0 + f0 * mr[r] * vdt;
+      const v4d vn = v0 + f0 * m * vdt;
       const v4d un = u0 + vn * vdt;
       std::memcpy(vv + o, &vn, sizeof vn);
       std::memcpy(uu + o, &un, sizeof un);
@@ -73,12 +71,25 @@ __attribute__((target_clones("avx2", "default"))) std::int64_t advance_nodes(
   std::int64_t nbad = (bad[0] | bad[1] | bad[2] | bad[3]) != 0;
   for (; p < n; ++p)
     for (int d = 0; d < 3; ++d) {
-      const std::size_t o = 3 * static_cast<std::size_t>(p) + d;
-      vv[o] = vv[o] + ff[o] * im[p] * dt;
+      const std::size_t o = d * s + p;
+      vv[o] = vv[o] + ff[static_cast<std::size_t>(d) * n + p] * im[p] * dt;
       uu[o] = uu[o] + vv[o] * dt;
       nbad |= !(std::fabs(uu[o]) <= DBL_MAX);
     }
   return nbad;
+}
+
+// Rows of 3 per node (the files' layout) from 3 planes of n, and back.
+std::vector<double> rows_of(const std::vector<double>& planes, std::size_t n) {
+  std::vector<double> r(3 * n);
+  for (std::size_t k = 0; k < n; ++k)
+    for (int d = 0; d < 3; ++d) r[3 * k + d] = planes[d * n + k];
+  return r;
+}
+void planes_of(const std::vector<double>& rows, std::size_t n, std::vector<double>& planes) {
+  planes.resize(3 * n);
+  for (std::size_t k = 0; k < n; ++k)
+    for (int d = 0; d < 3; ++d) planes[d * n + k] = rows[3 * k + d];
 }
 
 // The arrays a block's gather reads (FiberCoupling::forces): the block nodes' velocities (3
@@ -183,7 +194,7 @@ __attribute__((target_clones("avx2", "default"))) void narrow_flags(int n, const
 // slot, component d on the element's node i at 4 d + i) += F_d w_i, node by node in the nodes'
 // order. That is the order of the element's items (el_items_ holds them in ascending node order),
 // and each lane does the item gather's operations: the sums are bit for bit the gather's.
-// force: 3 per node (bonds_block's), w: 4 per node. The sums, 12 doubles an element, stay in the
+// force: 3 planes of stride n (bonds_block's), w: 4 per node. The sums, 12 doubles an element, stay in the
 // cache; the item gather read each node's force a second time, at random, from memory. The force
 // of a node whose element is gathered after the loop (slot -1) goes to keep (3 per node), for
 // that gather.
@@ -204,7 +215,7 @@ __attribute__((target_clones("avx2", "default"))) void react_block(
       }
       const std::int32_t q = slot[elem[p]];
       if (q < 0) {
-        for (int d = 0; d < 3; ++d) keep[3 * p + d] = force[3 * p + d];
+        for (int d = 0; d < 3; ++d) keep[3 * p + d] = force[p + d * n];
         continue;
       }
       v4d wv;
@@ -213,7 +224,7 @@ __attribute__((target_clones("avx2", "default"))) void react_block(
       for (int d = 0; d < 3; ++d) {
         v4d ad;
         std::memcpy(&ad, a + 4 * d, sizeof ad);
-        ad += force[3 * p + d] * wv;
+        ad += force[p + d * n] * wv;
         std::memcpy(a + 4 * d, &ad, sizeof ad);
       }
     }
@@ -308,6 +319,8 @@ void FiberCoupling::setup(const Model& m, double beta) {
 
   u_.assign(3 * nf_, 0.0);
   v_.assign(3 * nf_, 0.0);
+  planes_of(fm.x0, nf_, x0p_);
+  planes_of(fm.axis, nf_, axisp_);
   bf_.assign(3 * nf_, 0.0);
   inv_mass_.resize(nf_);
   const fiber::BondState b0 = fiber::initial_bond_state(fm.material);
@@ -367,7 +380,7 @@ void FiberCoupling::setup(const Model& m, double beta) {
   const std::size_t bn = static_cast<std::size_t>(block_fibres_) * npf_;
   node_pos_.resize(bn);
   for (std::size_t p = 0; p < bn; ++p) node_pos_[p] = static_cast<std::int64_t>(p % npf_);
-  scratch_stride_ = 21 * bn + 8;
+  scratch_stride_ = 18 * bn + 8;
   scratch_flags_stride_ = 3 * bn + 8;
   scratch_.clear();
   scratch_flags_.clear();
@@ -415,8 +428,8 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
   const std::int64_t nfib = static_cast<std::int64_t>(nfib_);
   const int npf = npf_, nseg = npf_ - 1;
   const double bd = dt > 0 ? beta_ / dt : 0.0;  // viscous force beta K (increment / dt)
-  const double* x0 = fm_->x0.data();
-  const double* axis = fm_->axis.data();
+  const double* x0 = x0p_.data();     // 3 planes of nf
+  const double* axis = axisp_.data();  // 3 planes of nf
   const double* wt = fm_->w.data();
   const std::int32_t* elem = fm_->elem.data();
   const double* area = fm_->area.data();
@@ -445,17 +458,16 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
     const std::size_t kend = static_cast<std::size_t>(fhi) * npf;
     const std::size_t bn = static_cast<std::size_t>(block_fibres_) * npf;  // nodes per block
     // Per block: bond work, due (3 planes of nk), sigma sum per node; per node pair: rod work,
-    // force on the first node (3 planes of np); per node, its spring force and its total force;
-    // flags.
+    // force on the first node (3 planes of np); per node, its spring force, its total force and
+    // its position (3 planes of nk each); flags.
     double* wb = scratch_.data() + static_cast<std::size_t>(t) * scratch_stride_;
     double* due = wb + bn;
     double* sigsum = due + 3 * bn;
     double* wr = sigsum + bn;
     double* fa = wr + bn;
-    double* fbk = fa + 3 * bn;  // 3 per node of the block: the spring force on it (bonds_block)
-    double* ffb = fbk + 3 * bn;  // 3 per node of the block: its total force
-    double* xp = ffb + 3 * bn;  // the nodes' positions x0 + u, 3 planes of nk (node_planes_block)
-    double* vp = xp + 3 * bn;   // and their velocities
+    double* fbk = fa + 3 * bn;  // the spring force on the node (bonds_block)
+    double* ffb = fbk + 3 * bn;  // its total force
+    double* xp = ffb + 3 * bn;  // its position x0 + u (positions_block)
     std::int64_t* skip = scratch_flags_.data() + static_cast<std::size_t>(t) * scratch_flags_stride_;
     std::int64_t* pulled = skip + bn;
     std::int64_t* broken = pulled + bn;
@@ -476,15 +488,18 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
       // between consecutive nodes from the current positions (breakage in tension).
       const fiber::BondArrays bs{bond_fn_.data() + k0,
                                  {bond_fs_.data() + k0, bond_fs_.data() + nf + k0, bond_fs_.data() + 2 * nf + k0}};
-      fiber::node_planes_block(nk, x0 + 3 * k0, u_.data() + 3 * k0, v_.data() + 3 * k0, xp, vp);
-      fiber::bonds_block(nk, due, sigsum, vp, axis + 3 * k0, area + k0, skip, pulled, bc, bs, fbk, wb);
+      const double* vk = v_.data() + k0;  // the fibre nodes' velocities, 3 planes of nf
+      fiber::positions_block(nk, x0 + k0, u_.data() + k0, nf, xp);
+      fiber::bonds_block(nk, due, sigsum, vk, axis + k0, nf, area + k0, skip, pulled, bc, bs, fbk, wb);
       // Their reactions on the elements that only this thread's fibre nodes load; the forces of
       // the others' nodes kept in bf_ for the gather after the loop (all of them if none is
       // summed here, or if asked to record them).
       if (react_here)
         react_block(nk, fbk, wt + 4 * k0, elem + k0, slot_of_elem_.data(), react_acc_.data(), bf_.data() + 3 * k0);
-      if (!react_here || record_bf_) std::memcpy(bf_.data() + 3 * k0, fbk, 3 * sizeof(double) * nk);
-      fiber::rods_block(np, nk, xp, vp, rod_rest_.data() + k0, rc, broken, pair_n_.data() + k0, fa, wr);
+      if (!react_here || record_bf_)
+        for (int p = 0; p < nk; ++p)
+          for (int d = 0; d < 3; ++d) bf_[3 * (k0 + p) + d] = fbk[p + d * nk];
+      fiber::rods_block(np, nk, xp, vk, nf, rod_rest_.data() + k0, rc, broken, pair_n_.data() + k0, fa, wr);
       // The nodes' total forces; then per fibre, in the order of the scalar loop, the work
       // (bonds, then rods), and the flags.
       fiber::node_forces_block(nk, node_pos_.data(), nseg, fbk, fa, np, ffb);
@@ -512,7 +527,7 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
   if (nbad > 0) {
     const double* uu = u_.data();
     std::int64_t bad = static_cast<std::int64_t>(nf_) - 1;
-    while (bad > 0 && std::isfinite(uu[3 * bad]) && std::isfinite(uu[3 * bad + 1]) && std::isfinite(uu[3 * bad + 2]))
+    while (bad > 0 && std::isfinite(uu[bad]) && std::isfinite(uu[nf + bad]) && std::isfinite(uu[2 * nf + bad]))
       --bad;
     throw UnstableError("fibre node " + std::to_string(bad) + " (fibre " + std::to_string(bad / npf_) +
                         ") has a non-finite displacement (the step is too large for the fibres)");
@@ -563,25 +578,29 @@ std::int64_t FiberCoupling::integrate_nodes(std::size_t k0, int nk, const double
   double* uu = u_.data();
   double* vv = v_.data();
   const double* im = inv_mass_.data();
+  const std::size_t nf = nf_;
   std::int64_t nbad = 0;
   if (driven_.empty()) {
     // The usual case: v += f / m dt, u += v dt (Eq. 17-19).
-    nbad = advance_nodes(nk, im + k0, ff, dt, vv + 3 * k0, uu + 3 * k0);
+    nbad = advance_nodes(nk, im + k0, ff, dt, nf, vv + k0, uu + k0);
   } else {
     for (int p = 0; p < nk; ++p) {
       const std::size_t k = k0 + p;
       const double mk = im[k];
       const bool drv = driven_[k] != 0;
       for (int d = 0; d < 3; ++d) {
-        const double vi = drv ? drive_v_[3 * k + d] : vv[3 * k + d] + ff[3 * p + d] * mk * dt;
-        vv[3 * k + d] = vi;
-        uu[3 * k + d] += vi * dt;
+        const double vi = drv ? drive_v_[3 * k + d] : vv[d * nf + k] + ff[p + d * nk] * mk * dt;
+        vv[d * nf + k] = vi;
+        uu[d * nf + k] += vi * dt;
       }
-      nbad += !(std::isfinite(uu[3 * k]) && std::isfinite(uu[3 * k + 1]) && std::isfinite(uu[3 * k + 2]));
+      nbad += !(std::isfinite(uu[k]) && std::isfinite(uu[nf + k]) && std::isfinite(uu[2 * nf + k]));
     }
   }
   return nbad;
 }
+
+std::vector<double> FiberCoupling::displacement() const { return rows_of(u_, nf_); }
+std::vector<double> FiberCoupling::velocity() const { return rows_of(v_, nf_); }
 
 fiber::BondState FiberCoupling::bond(std::size_t k) const {
   fiber::BondState s;
@@ -595,7 +614,7 @@ fiber::BondState FiberCoupling::bond(std::size_t k) const {
 double FiberCoupling::kinetic_energy() const {
   double e = 0;
   for (std::size_t k = 0; k < nf_; ++k) {
-    const double* v = &v_[3 * k];
+    const double v[3] = {v_[k], v_[nf_ + k], v_[2 * nf_ + k]};
     e += 0.5 * fm_->mass[k] * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
   }
   return e;
@@ -644,13 +663,10 @@ void FiberCoupling::segment_arrays(std::vector<std::uint8_t>& broken, std::vecto
 
 void FiberCoupling::write_state(h5::File& f, const std::string& g) const {
   if (!active_) return;
-  std::vector<double> fsv(3 * nf_);
-  for (std::size_t k = 0; k < nf_; ++k)
-    for (int d = 0; d < 3; ++d) fsv[3 * k + d] = bond_fs_[d * nf_ + k];
-  f.write(g + "/u", u_, 3);
-  f.write(g + "/v", v_, 3);
+  f.write(g + "/u", rows_of(u_, nf_), 3);
+  f.write(g + "/v", rows_of(v_, nf_), 3);
   f.write(g + "/bond_fn", bond_fn_);
-  f.write(g + "/bond_fs", fsv, 3);
+  f.write(g + "/bond_fs", rows_of(bond_fs_, nf_), 3);
   std::vector<double> coh(nf_);
   for (std::size_t k = 0; k < nf_; ++k) coh[k] = bond(k).cohesion;
   f.write(g + "/bond_cohesion", coh);
@@ -677,10 +693,12 @@ void FiberCoupling::read_state(const h5::File& f, const std::string& g) {
     require(r.size() == n, f.path() + ": checkpoint does not match the model (" + g + "/" + name + ")");
     out.swap(r);
   };
-  std::vector<double> fn, fsv, coh;
+  std::vector<double> fn, fsv, coh, uv;
   std::vector<std::uint8_t> pulled;
-  read("u", u_, 3 * nf_);
-  read("v", v_, 3 * nf_);
+  read("u", uv, 3 * nf_);
+  planes_of(uv, nf_, u_);
+  read("v", uv, 3 * nf_);
+  planes_of(uv, nf_, v_);
   read("bond_fn", fn, nf_);
   read("bond_fs", fsv, 3 * nf_);
   read("bond_cohesion", coh, nf_);
@@ -697,8 +715,7 @@ void FiberCoupling::read_state(const h5::File& f, const std::string& g) {
   if (f.has(g + "/released")) read("released", released_, nf_);
   else released_.assign(nf_, 0);
   bond_fn_.swap(fn);
-  for (std::size_t k = 0; k < nf_; ++k)
-    for (int d = 0; d < 3; ++d) bond_fs_[d * nf_ + k] = fsv[3 * k + d];
+  planes_of(fsv, nf_, bond_fs_);
   // The cohesion is not kept per node (pulled out or released: 0, else C_bar); a checkpoint's
   // column must agree.
   for (std::size_t k = 0; k < nf_; ++k)
@@ -710,14 +727,11 @@ void FiberCoupling::read_state(const h5::File& f, const std::string& g) {
 
 void FiberCoupling::write_final(h5::File& f) const {
   if (!active_) return;
-  std::vector<double> fsv(3 * nf_);
-  for (std::size_t k = 0; k < nf_; ++k)
-    for (int d = 0; d < 3; ++d) fsv[3 * k + d] = bond_fs_[d * nf_ + k];
-  f.write(fs::kFinalU, u_, 3);
-  f.write(fs::kFinalV, v_, 3);
+  f.write(fs::kFinalU, rows_of(u_, nf_), 3);
+  f.write(fs::kFinalV, rows_of(v_, nf_), 3);
   f.write(fs::kFinalPulled, bond_pulled_);
   f.write(fs::kFinalFn, bond_fn_);
-  f.write(fs::kFinalFs, fsv, 3);
+  f.write(fs::kFinalFs, rows_of(bond_fs_, nf_), 3);
   std::vector<std::uint8_t> brk;
   std::vector<double> segn;
   segment_arrays(brk, segn);

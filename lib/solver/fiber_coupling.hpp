@@ -64,8 +64,8 @@ class FiberCoupling {
   // --- inspection (tests, views)
   std::size_t num_nodes() const { return nf_; }
   std::size_t num_segments() const { return ns_; }
-  const std::vector<double>& displacement() const { return u_; }  ///< 3 per fibre node, at t
-  const std::vector<double>& velocity() const { return v_; }      ///< 3 per fibre node, at t - dt/2
+  std::vector<double> displacement() const;  ///< 3 per fibre node, at t (a copy)
+  std::vector<double> velocity() const;      ///< 3 per fibre node, at t - dt/2 (a copy)
   fiber::BondState bond(std::size_t k) const;  ///< a copy (the state is kept per component)
   /// K_n, K_s, A_bar, mu of fibre node k (from the material and A_bar: not stored per node).
   fiber::BondParams bond_params(std::size_t k) const { return fiber::bond_params(fm_->material, fm_->area[k]); }
@@ -90,7 +90,11 @@ class FiberCoupling {
   std::size_t nf_ = 0, ns_ = 0, nfib_ = 0;
   int npf_ = 0;  // nodes per fibre
   double beta_ = 0, omega_max_ = 0;
-  std::vector<double> u_, v_;         // 3 per fibre node
+  // The fibre nodes' displacement and velocity, and copies of the model's rest positions and
+  // axes, as 3 planes of nf (component d of node k at d nf + k): the block kernels read each
+  // component of 4 nodes with one load (from 3 per node, the shuffles were a third of the
+  // bonds' and the integration's instructions).
+  std::vector<double> u_, v_, x0p_, axisp_;
   // 3 per fibre node: the spring force on the node this step, for the nodes whose element is
   // gathered after the block loop (all of them with record_bf_). Written for every node, it was
   // 48 B per node and step of traffic (the write and its line's read) that the step does not use.

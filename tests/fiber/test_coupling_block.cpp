@@ -26,7 +26,7 @@ CDEM_FIBER_DECLARE_BLOCK_COPY(v4)
 using namespace cdem::fiber;
 using BF = decltype(&cdem::fiber::v1::bonds_block);
 using RF = decltype(&cdem::fiber::v1::rods_block);
-using PF = decltype(&cdem::fiber::v1::node_planes_block);
+using PF = decltype(&cdem::fiber::v1::positions_block);
 
 namespace {
 
@@ -37,7 +37,7 @@ struct Counts {
   long events = 0, breaks = 0, nz = 0;
 };
 
-Counts compare(PF node_planes_block, BF bonds_block, RF rods_block) {
+Counts compare(PF positions_block, BF bonds_block, RF rods_block) {
   Counts out;
   int& bad = out.bad;
   long& events = out.events;
@@ -72,22 +72,25 @@ Counts compare(PF node_planes_block, BF bonds_block, RF rods_block) {
       BondArrays ba{fn.data(), {fs.data(), fs.data() + n, fs.data() + 2 * n}};
       // The kernel keeps no cohesion: C_bar until pulled out, then 0 (as bond_update leaves it).
       auto coh = [&](int k) { return pulled[k] ? 0.0 : mat.bond_cohesion; };
-      // The velocities as the kernels read them: 3 planes (and the positions, for the rods below).
-      std::vector<double> x0(3 * n), u(3 * n), xp(3 * n), vp(3 * n);
+      // The velocities and axes as the kernels read them: 3 planes (and the positions, for the
+      // rods below, from planes of the rest positions and displacements).
+      std::vector<double> x0(3 * n), u(3 * n), xp(3 * n), vp(3 * n), axp(3 * n), x0p(3 * n), up(3 * n);
       for (int k = 0; k < n; ++k) for (int d = 0; d < 3; ++d) { x0[3 * k + d] = (d == 0 ? k * 1e-2 : 0.0) + U(rng) * 1e-4; u[3 * k + d] = U(rng) * 1e-5 * scale; }
+      for (int k = 0; k < n; ++k) for (int d = 0; d < 3; ++d) { vp[k + d * n] = vf[3 * k + d]; axp[k + d * n] = axis[3 * k + d]; }
       auto planes = [&] {
-        node_planes_block(n, x0.data(), u.data(), vf.data(), xp.data(), vp.data());
+        for (int k = 0; k < n; ++k) for (int d = 0; d < 3; ++d) { x0p[k + d * n] = x0[3 * k + d]; up[k + d * n] = u[3 * k + d]; }
+        positions_block(n, x0p.data(), up.data(), n, xp.data());
         for (int k = 0; k < n; ++k)
           for (int d = 0; d < 3; ++d)
-            if (!same(xp[k + d * n], x0[3 * k + d] + u[3 * k + d]) || !same(vp[k + d * n], vf[3 * k + d])) ++bad;
+            if (!same(xp[k + d * n], x0[3 * k + d] + u[3 * k + d])) ++bad;
       };
       planes();
-      bonds_block(n, due.data(), sigsum.data(), vp.data(), axis.data(), area.data(), skip.data(), pulled.data(), bc, ba, force.data(), work.data());
+      bonds_block(n, due.data(), sigsum.data(), vp.data(), axp.data(), n, area.data(), skip.data(), pulled.data(), bc, ba, force.data(), work.data());
       for (int k = 0; k < n; ++k) {
         BondState s = ref[k];
         if (skip[k]) {
           if (!same(fn[k], s.fn) || pulled[k] != s.pulled_out || !same(coh(k), s.cohesion)) ++bad;
-          for (int d = 0; d < 3; ++d) if (!same(force[3 * k + d], 0.0)) ++bad;
+          for (int d = 0; d < 3; ++d) if (!same(force[k + d * n], 0.0)) ++bad;
           if (!same(work[k], 0.0)) ++bad;  // the caller subtracts it: +0, so it counts nothing
           continue;
         }
@@ -107,7 +110,7 @@ Counts compare(PF node_planes_block, BF bonds_block, RF rods_block) {
         }
         const double w = F[0] * dd[0] + F[1] * dd[1] + F[2] * dd[2];
         bool ok = same(fn[k], s.fn) && same(coh(k), s.cohesion) && pulled[k] == s.pulled_out && same(work[k], w);
-        for (int d = 0; d < 3; ++d) ok = ok && same(fs[k + d * n], s.fs[d]) && same(force[3 * k + d], F[d]);
+        for (int d = 0; d < 3; ++d) ok = ok && same(fs[k + d * n], s.fs[d]) && same(force[k + d * n], F[d]);
         if (!ok) { if (bad < 5) ADD_FAILURE() << "bond mismatch, trial " << trial << " node " << k; ++bad; }
       }
       // Rods: n nodes in a chain, random rest lengths, stretch around the breaking force.
@@ -125,7 +128,7 @@ Counts compare(PF node_planes_block, BF bonds_block, RF rods_block) {
       rest[n - 1] = 1.0;
       planes();  // u changed for the zero-length rods
       std::vector<std::int64_t> br0 = broken;
-      rods_block(n - 1, n, xp.data(), vp.data(), rest.data(), rc, broken.data(), segn.data(), fa.data(), wr.data());
+      rods_block(n - 1, n, xp.data(), vp.data(), n, rest.data(), rc, broken.data(), segn.data(), fa.data(), wr.data());
       for (int q = 0; q + 1 < n; ++q) {
         const RodParams r = rod_params(mat, D, rest[q]);
         const double xa[3] = {x0[3*q] + u[3*q], x0[3*q+1] + u[3*q+1], x0[3*q+2] + u[3*q+2]};
@@ -160,20 +163,20 @@ void expect_bitwise(PF p, BF b, RF r) {
 
 }  // namespace
 
-TEST(CouplingBlock, DispatchedCopyIsBitIdenticalToTheScalarLaw) { expect_bitwise(&node_planes_block, &bonds_block, &rods_block); }
+TEST(CouplingBlock, DispatchedCopyIsBitIdenticalToTheScalarLaw) { expect_bitwise(&positions_block, &bonds_block, &rods_block); }
 
-TEST(CouplingBlock, BaselineCopyIsBitIdenticalToTheScalarLaw) { expect_bitwise(&v1::node_planes_block, &v1::bonds_block, &v1::rods_block); }
+TEST(CouplingBlock, BaselineCopyIsBitIdenticalToTheScalarLaw) { expect_bitwise(&v1::positions_block, &v1::bonds_block, &v1::rods_block); }
 
 #if CDEM_FIBER_BLOCK_X86
 TEST(CouplingBlock, Avx2CopyIsBitIdenticalToTheScalarLaw) {
   __builtin_cpu_init();
   if (!__builtin_cpu_supports("x86-64-v3")) GTEST_SKIP() << "no AVX2 on this CPU";
-  expect_bitwise(&v3::node_planes_block, &v3::bonds_block, &v3::rods_block);
+  expect_bitwise(&v3::positions_block, &v3::bonds_block, &v3::rods_block);
 }
 
 TEST(CouplingBlock, Avx512CopyIsBitIdenticalToTheScalarLaw) {
   __builtin_cpu_init();
   if (!__builtin_cpu_supports("x86-64-v4")) GTEST_SKIP() << "no AVX-512 on this CPU";
-  expect_bitwise(&v4::node_planes_block, &v4::bonds_block, &v4::rods_block);
+  expect_bitwise(&v4::positions_block, &v4::bonds_block, &v4::rods_block);
 }
 #endif
