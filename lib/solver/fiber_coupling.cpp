@@ -93,12 +93,12 @@ void planes_of(const std::vector<double>& rows, std::size_t n, std::vector<doubl
 }
 
 // The arrays a block's gather reads (FiberCoupling::forces): the block nodes' velocities (3
-// per block node; element e owns the block nodes 4 e .. 4 e + 3), the element stresses (6 per
-// element), alive (per element, may be null), and per fibre node its insertion element, its 4
+// per block node; element e owns the block nodes 4 e .. 4 e + 3), sig_xx + sig_yy + sig_zz per
+// element (FiberCoupling::elem_sigsum_), alive (per element, may be null), and per fibre node its insertion element, its 4
 // weights, its released flag; dt.
 struct BlockGather {
   const double* v;
-  const double* sig;
+  const double* sigsum;
   const std::uint8_t* alive;
   const std::int32_t* elem;
   const double* wt;
@@ -124,7 +124,7 @@ __attribute__((target_clones("avx2", "default"))) std::int64_t gather_block(
   // The pointers the per-node work uses, in registers (the stores through skip would otherwise
   // make the compiler read them from g again at every node).
   const double* __restrict v = g.v;
-  const double* __restrict sig = g.sig;
+  const double* __restrict esig = g.sigsum;
   const std::uint8_t* __restrict alive = g.alive;
   const std::int32_t* __restrict elem = g.elem;
   const double* __restrict wt = g.wt;
@@ -140,8 +140,6 @@ __attribute__((target_clones("avx2", "default"))) std::int64_t gather_block(
         const std::size_t en = static_cast<std::size_t>(elem[k + kPrefetch]);
         __builtin_prefetch(v + 12 * en);
         __builtin_prefetch(v + 12 * en + 11);
-        __builtin_prefetch(sig + 6 * en);
-        __builtin_prefetch(sig + 6 * en + 2);
       }
       const std::size_t e = static_cast<std::size_t>(elem[k]);
       std::int64_t sk = released[k];
@@ -162,8 +160,7 @@ __attribute__((target_clones("avx2", "default"))) std::int64_t gather_block(
       due[p] = r[0];
       due[p + nk] = r[1];
       due[p + 2 * nk] = r[2];
-      const double* s6 = sig + 6 * e;
-      sigsum[p] = s6[0] + s6[1] + s6[2];
+      sigsum[p] = esig[e];
     }
   };
   const int pf_end = kend > k0 + kPrefetch ? static_cast<int>(std::min<std::size_t>(nk, kend - kPrefetch - k0)) : 0;
@@ -359,6 +356,7 @@ void FiberCoupling::setup(const Model& m, double beta) {
   // The reactions' sums per slot (react_block), dealt for a thread count at the first forces().
   react_acc_.assign(12 * el_.size(), 0.0);
   slot_of_elem_.assign(ne, -1);
+  elem_sigsum_.assign(ne, 0.0);
   react_nt_ = 0;
   // The rods per node pair (fiber/coupling_block.hpp): the rest length of segment j at node j of
   // its fibre (1 at the last node: no segment); E A_f and sigma_t A_f as rod_params has them.
@@ -445,6 +443,17 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
   double work = 0;
   std::int64_t nbad = 0;
   if (static_cast<int>(nthr) != react_nt_) deal_reactions(static_cast<int>(nthr));
+  // sig_xx + sig_yy + sig_zz of each element with fibre nodes, once (sigma_m, Eq. 25): the
+  // gather reads 8 B of an array that stays in L2, not a line of the stresses per node.
+  {
+    const std::int64_t nel = static_cast<std::int64_t>(el_.size());
+    double* es = elem_sigsum_.data();
+#pragma omp parallel for schedule(static)
+    for (std::int64_t q = 0; q < nel; ++q) {
+      const double* s6 = sig + 6 * static_cast<std::size_t>(el_[q]);
+      es[el_[q]] = s6[0] + s6[1] + s6[2];
+    }
+  }
   // The team is as large as the reactions were dealt for (else every element is gathered).
   int direct = 1;
 #pragma omp parallel reduction(+ : work, nbad)
@@ -478,7 +487,7 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
       // What each node needs of its insertion element (gather_block). The fibre arrays
       // themselves are left to the hardware's stream prefetch: asking for the next block's share
       // of them here, 8 nodes at a time, made the fibre phase 14-20 % slower (bench/changes.md).
-      const BlockGather g{v, sig, alive, elem, wt, released_.data(), dt};
+      const BlockGather g{v, elem_sigsum_.data(), alive, elem, wt, released_.data(), dt};
       const bool any_skip = gather_block(g, k0, nk, kend, due, sigsum, skip) != 0;
       // Node pair (j, j + 1) of a fibre is its segment j; the pair (last node, next fibre's first)
       // is none: broken for good in pair_broken_, so that it is computed harmlessly, and ignored.

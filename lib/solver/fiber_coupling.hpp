@@ -125,6 +125,7 @@ class FiberCoupling {
   // are gathered from bf_ after the loop), as dealt for react_nt_ threads by deal_reactions.
   std::vector<double> react_acc_;
   std::vector<std::int32_t> slot_of_elem_;
+  std::vector<double> elem_sigsum_;  // per concrete element: sig_xx + sig_yy + sig_zz this step (forces())
   int react_nt_ = 0;
   std::size_t gathered_ = 0;
   void deal_reactions(int nt);
