@@ -290,10 +290,15 @@ RunSummary run_model(const Model& model, const RunParams& params, const std::str
                          wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       if (progress.active() && st.step % 50 == 0) {
         double el = progress.elapsed_seconds();
-        char extra[160];
-        std::snprintf(extra, sizeof extra, "step %lld t %.3e s depth %.2f mm %.0f steps/s",
+        char extra[200];
+        // The projectile's speed into the target, against the rest threshold: the run stops at
+        // rest, usually well before the end time that the ETA counts to.
+        char rest[64] = "";
+        if (params.stop_at_rest)
+          std::snprintf(rest, sizeof rest, " (rest below %.3g)", params.rest_velocity);
+        std::snprintf(extra, sizeof extra, "step %lld t %.3e s depth %.2f mm speed %.0f m/s%s %.0f steps/s",
                       static_cast<long long>(st.step), st.time, 1e3 * solver.tip_depth(),
-                      el > 0 ? (st.step - step0) / el : 0.0);
+                      -solver.projectile_velocity(), rest, el > 0 ? (st.step - step0) / el : 0.0);
         progress.update(st.time, extra);
       }
     }
