@@ -7,10 +7,10 @@
 // FiberCoupling's stiffness damping. Branches are selects, so a pull-out (Eq. 25-27), an already
 // pulled-out node or a breaking / broken rod go through the same code.
 //
-// Layout: the per-node inputs are the FiberModel's own arrays (3 per node: axis, positions, the
-// fibre nodes' velocities), the bond state is structure-of-arrays (one array per component), and
-// what a node needs of its insertion element (its increment at the node, its mean stress) comes
-// in planes that the caller gathered (the element's data is a random access, better done by a
+// Layout: the per-node inputs (axis, rest positions, displacements, velocities) are planes, one
+// array per component (FiberCoupling keeps them so), as is the bond state, and what a node needs
+// of its insertion element (its increment at the node, its mean stress) comes in planes that the
+// caller gathered (the element's data is a random access, better done by a
 // scalar loop with prefetching than by vector gathers). Flags are int64 (0 or 1): a byte in the
 // loop would make the vector length that of a byte vector.
 #include <cstddef>

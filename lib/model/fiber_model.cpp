@@ -1,5 +1,7 @@
 #include "model/fiber_model.hpp"
 
+#include "core/planes.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -9,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "core/permute.hpp"
+#include "core/planes.hpp"
 #include "fiber/fiber_file.hpp"
 #include "fiber/insertion.hpp"
 #include "io/xdmf.hpp"
@@ -181,16 +184,19 @@ FiberModel build_fiber_model(const Model& model, const std::string& path) {
       fm.seg_nodes.push_back(b);
       fm.seg_length.push_back(len);
     }
+  // The solver's layout: 3 planes of the nodes.
+  fm.x0 = rows_to_planes(fm.x0);
+  fm.axis = rows_to_planes(fm.axis);
   return fm;
 }
 
 void write_fiber_model(h5::File& f, const FiberModel& fm) {
   if (fm.empty()) return;
-  f.write(fs::kNodeX, fm.x0, 3);
+  f.write(fs::kNodeX, planes_to_rows(fm.x0), 3);
   f.write(fs::kNodeMass, fm.mass);
   f.write(fs::kNodeElem, fm.elem);
   f.write(fs::kNodeW, fm.w, 4);
-  f.write(fs::kNodeAxis, fm.axis, 3);
+  f.write(fs::kNodeAxis, planes_to_rows(fm.axis), 3);
   f.write(fs::kNodeArea, fm.area);
   f.write(fs::kSegNodes, fm.seg_nodes, 2);
   f.write(fs::kSegLength, fm.seg_length);
@@ -214,7 +220,7 @@ FiberModel read_fiber_model(const h5::File& f, std::size_t num_elems) {
   require(fm.diameter > 0 && fm.length > 0, p + "non-positive fibre diameter or length");
   fm.material = read_material(f);
   std::size_t nf = 0, r = 0, ns = 0;
-  fm.x0 = f.read_table<double>(fs::kNodeX, 3, &nf);
+  fm.x0 = rows_to_planes(f.read_table<double>(fs::kNodeX, 3, &nf));
   require(nf > 0 && nf % fm.nodes_per_fiber() == 0, p + "/fibers/node_x is not whole fibres");
   auto same = [&](const char* name) {
     require(r == nf, p + name + " does not match " + fs::kNodeX);
@@ -225,7 +231,7 @@ FiberModel read_fiber_model(const h5::File& f, std::size_t num_elems) {
   same(fs::kNodeElem);
   fm.w = f.read_table<double>(fs::kNodeW, 4, &r);
   same(fs::kNodeW);
-  fm.axis = f.read_table<double>(fs::kNodeAxis, 3, &r);
+  fm.axis = rows_to_planes(f.read_table<double>(fs::kNodeAxis, 3, &r));
   same(fs::kNodeAxis);
   fm.area = f.read_table<double>(fs::kNodeArea, 0, &r);
   same(fs::kNodeArea);

@@ -44,11 +44,13 @@ struct FiberModel {
   double diameter = 0;             ///< D, m
   double length = 0;               ///< L, m
   int segments_per_fiber = 0;      ///< n: a fibre is n + 1 consecutive nodes, n consecutive segments
-  std::vector<double> x0;          ///< 3 per fibre node: initial coordinates
+  /// Initial coordinates, 3 planes of the fibre nodes (coordinate d of node k at d nf + k, as the
+  /// solver's fibre kernels read them; the model file has 3 per node).
+  std::vector<double> x0;
   std::vector<double> mass;        ///< per fibre node: density x pi D^2 / 4 x L_bar
   std::vector<std::int32_t> elem;  ///< per fibre node: its insertion element (a concrete model element)
   std::vector<double> w;           ///< 4 per fibre node: w_i of elem_nodes[4 elem + i] (Eq. 23)
-  std::vector<double> axis;        ///< 3 per fibre node: unit fibre axis p
+  std::vector<double> axis;        ///< unit fibre axis p, 3 planes of the fibre nodes like x0
   std::vector<double> area;        ///< per fibre node: A_bar = pi D L_bar (Eq. 26)
   std::vector<std::int32_t> seg_nodes;  ///< 2 per segment: fibre nodes a, b
   std::vector<double> seg_length;       ///< per segment: rest length l (the initial distance), m

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "core/planes.hpp"
 #include "fiber/coupling_block.hpp"
 #include "model/model.hpp"
 
@@ -77,19 +78,6 @@ __attribute__((target_clones("avx2", "default"))) std::int64_t advance_nodes(
       nbad |= !(std::fabs(uu[o]) <= DBL_MAX);
     }
   return nbad;
-}
-
-// Rows of 3 per node (the files' layout) from 3 planes of n, and back.
-std::vector<double> rows_of(const std::vector<double>& planes, std::size_t n) {
-  std::vector<double> r(3 * n);
-  for (std::size_t k = 0; k < n; ++k)
-    for (int d = 0; d < 3; ++d) r[3 * k + d] = planes[d * n + k];
-  return r;
-}
-void planes_of(const std::vector<double>& rows, std::size_t n, std::vector<double>& planes) {
-  planes.resize(3 * n);
-  for (std::size_t k = 0; k < n; ++k)
-    for (int d = 0; d < 3; ++d) planes[d * n + k] = rows[3 * k + d];
 }
 
 // The arrays a block's gather reads (FiberCoupling::forces): the block nodes' velocities (3
@@ -316,8 +304,6 @@ void FiberCoupling::setup(const Model& m, double beta) {
 
   u_.assign(3 * nf_, 0.0);
   v_.assign(3 * nf_, 0.0);
-  planes_of(fm.x0, nf_, x0p_);
-  planes_of(fm.axis, nf_, axisp_);
   bf_.assign(3 * nf_, 0.0);
   inv_mass_.resize(nf_);
   const fiber::BondState b0 = fiber::initial_bond_state(fm.material);
@@ -426,8 +412,8 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
   const std::int64_t nfib = static_cast<std::int64_t>(nfib_);
   const int npf = npf_, nseg = npf_ - 1;
   const double bd = dt > 0 ? beta_ / dt : 0.0;  // viscous force beta K (increment / dt)
-  const double* x0 = x0p_.data();     // 3 planes of nf
-  const double* axis = axisp_.data();  // 3 planes of nf
+  const double* x0 = fm_->x0.data();     // 3 planes of nf (FiberModel)
+  const double* axis = fm_->axis.data();  // 3 planes of nf
   const double* wt = fm_->w.data();
   const std::int32_t* elem = fm_->elem.data();
   const double* area = fm_->area.data();
@@ -608,8 +594,8 @@ std::int64_t FiberCoupling::integrate_nodes(std::size_t k0, int nk, const double
   return nbad;
 }
 
-std::vector<double> FiberCoupling::displacement() const { return rows_of(u_, nf_); }
-std::vector<double> FiberCoupling::velocity() const { return rows_of(v_, nf_); }
+std::vector<double> FiberCoupling::displacement() const { return planes_to_rows(u_); }
+std::vector<double> FiberCoupling::velocity() const { return planes_to_rows(v_); }
 
 fiber::BondState FiberCoupling::bond(std::size_t k) const {
   fiber::BondState s;
@@ -672,10 +658,10 @@ void FiberCoupling::segment_arrays(std::vector<std::uint8_t>& broken, std::vecto
 
 void FiberCoupling::write_state(h5::File& f, const std::string& g) const {
   if (!active_) return;
-  f.write(g + "/u", rows_of(u_, nf_), 3);
-  f.write(g + "/v", rows_of(v_, nf_), 3);
+  f.write(g + "/u", planes_to_rows(u_), 3);
+  f.write(g + "/v", planes_to_rows(v_), 3);
   f.write(g + "/bond_fn", bond_fn_);
-  f.write(g + "/bond_fs", rows_of(bond_fs_, nf_), 3);
+  f.write(g + "/bond_fs", planes_to_rows(bond_fs_), 3);
   std::vector<double> coh(nf_);
   for (std::size_t k = 0; k < nf_; ++k) coh[k] = bond(k).cohesion;
   f.write(g + "/bond_cohesion", coh);
@@ -705,9 +691,9 @@ void FiberCoupling::read_state(const h5::File& f, const std::string& g) {
   std::vector<double> fn, fsv, coh, uv;
   std::vector<std::uint8_t> pulled;
   read("u", uv, 3 * nf_);
-  planes_of(uv, nf_, u_);
+  u_ = rows_to_planes(uv);
   read("v", uv, 3 * nf_);
-  planes_of(uv, nf_, v_);
+  v_ = rows_to_planes(uv);
   read("bond_fn", fn, nf_);
   read("bond_fs", fsv, 3 * nf_);
   read("bond_cohesion", coh, nf_);
@@ -724,7 +710,7 @@ void FiberCoupling::read_state(const h5::File& f, const std::string& g) {
   if (f.has(g + "/released")) read("released", released_, nf_);
   else released_.assign(nf_, 0);
   bond_fn_.swap(fn);
-  planes_of(fsv, nf_, bond_fs_);
+  bond_fs_ = rows_to_planes(fsv);
   // The cohesion is not kept per node (pulled out or released: 0, else C_bar); a checkpoint's
   // column must agree.
   for (std::size_t k = 0; k < nf_; ++k)
@@ -736,11 +722,11 @@ void FiberCoupling::read_state(const h5::File& f, const std::string& g) {
 
 void FiberCoupling::write_final(h5::File& f) const {
   if (!active_) return;
-  f.write(fs::kFinalU, rows_of(u_, nf_), 3);
-  f.write(fs::kFinalV, rows_of(v_, nf_), 3);
+  f.write(fs::kFinalU, planes_to_rows(u_), 3);
+  f.write(fs::kFinalV, planes_to_rows(v_), 3);
   f.write(fs::kFinalPulled, bond_pulled_);
   f.write(fs::kFinalFn, bond_fn_);
-  f.write(fs::kFinalFs, rows_of(bond_fs_, nf_), 3);
+  f.write(fs::kFinalFs, planes_to_rows(bond_fs_), 3);
   std::vector<std::uint8_t> brk;
   std::vector<double> segn;
   segment_arrays(brk, segn);

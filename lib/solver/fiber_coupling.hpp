@@ -90,11 +90,11 @@ class FiberCoupling {
   std::size_t nf_ = 0, ns_ = 0, nfib_ = 0;
   int npf_ = 0;  // nodes per fibre
   double beta_ = 0, omega_max_ = 0;
-  // The fibre nodes' displacement and velocity, and copies of the model's rest positions and
-  // axes, as 3 planes of nf (component d of node k at d nf + k): the block kernels read each
+  // The fibre nodes' displacement and velocity as 3 planes of nf (component d of node k at d nf
+  // + k), like the model's rest positions and axes (FiberModel): the block kernels read each
   // component of 4 nodes with one load (from 3 per node, the shuffles were a third of the
   // bonds' and the integration's instructions).
-  std::vector<double> u_, v_, x0p_, axisp_;
+  std::vector<double> u_, v_;
   // 3 per fibre node: the spring force on the node this step, for the nodes whose element is
   // gathered after the block loop (all of them with record_bf_). Written for every node, it was
   // 48 B per node and step of traffic (the write and its line's read) that the step does not use.
@@ -132,7 +132,7 @@ class FiberCoupling {
   // forces() works through blocks of block_fibres_ whole fibres (fiber/coupling_block.hpp): the
   // rods per node pair, rod_rest_ (per node: the rest length of the segment to the next node),
   // rod_ea_ = E A_f, rod_break_ = sigma_t A_f; per thread a scratch of scratch_stride_ doubles
-  // and scratch_flags_stride_ int64 (flags: released, pulled out, broken; the kernels take no
+  // and scratch_flags_stride_ int64 (flags: skipped, pulled out, broken; the kernels take no
   // bytes).
   int block_fibres_ = 0;
   std::vector<std::int64_t> node_pos_;
@@ -140,8 +140,8 @@ class FiberCoupling {
   double rod_ea_ = 0, rod_break_ = 0;
   /// E A_f / l of segment s, as rod_params computes it (setup checks that it is the same).
   double rod_stiffness(std::size_t s) const { return rod_ea_ / fm_->seg_length[s]; }
-  /// Central differences on the nk fibre nodes from k0 with their forces ff (3 per node, from
-  /// ff[0]); returns nonzero if some node has a non-finite displacement.
+  /// Central differences on the nk fibre nodes from k0 with their forces ff (3 planes of stride
+  /// nk, from ff[0]); returns nonzero if some node has a non-finite displacement.
   std::int64_t integrate_nodes(std::size_t k0, int nk, const double* ff, double dt);
   std::size_t scratch_stride_ = 0, scratch_flags_stride_ = 0;
   std::vector<double> scratch_;
