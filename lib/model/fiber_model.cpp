@@ -1,7 +1,5 @@
 #include "model/fiber_model.hpp"
 
-#include "core/planes.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>

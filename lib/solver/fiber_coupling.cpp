@@ -220,29 +220,25 @@ __attribute__((target_clones("avx2", "default"))) void react_block(
 }
 
 // work - the bonds' work wb of each fibre's npf nodes, then its rods' wr (its npf - 1 node
-// pairs), fibre by fibre for nfl fibres of npf nodes: the order of the scalar loop. With npf a
-// constant (the cases have 3 nodes per fibre: 2 segments) the inner loops are straight code; with
-// npf a variable they were 13 instructions a node.
+// pairs), fibre by fibre for nfl fibres of npf nodes: the order of the scalar loop. N > 0: npf
+// is the constant N (the cases have 3 nodes per fibre: 2 segments), and the inner loops are
+// straight code; with npf a variable they were 13 instructions a node. N = 0: any npf.
 template <int N>
-double subtract_fibre_work_n(double work, const double* wb, const double* wr, int nfl) {
-  for (int fl = 0; fl < nfl; ++fl, wb += N, wr += N) {
-    for (int j = 0; j < N; ++j) work -= wb[j];
-    for (int j = 0; j < N - 1; ++j) work -= wr[j];
+double subtract_fibre_work_n(double work, const double* wb, const double* wr, int nfl, int npf) {
+  const int m = N > 0 ? N : npf;
+  for (int fl = 0; fl < nfl; ++fl, wb += m, wr += m) {
+    for (int j = 0; j < m; ++j) work -= wb[j];
+    for (int j = 0; j < m - 1; ++j) work -= wr[j];
   }
   return work;
 }
 double subtract_fibre_work(double work, const double* wb, const double* wr, int nfl, int npf) {
   switch (npf) {
-    case 2: return subtract_fibre_work_n<2>(work, wb, wr, nfl);
-    case 3: return subtract_fibre_work_n<3>(work, wb, wr, nfl);
-    case 4: return subtract_fibre_work_n<4>(work, wb, wr, nfl);
-    case 5: return subtract_fibre_work_n<5>(work, wb, wr, nfl);
-    default:
-      for (int fl = 0; fl < nfl; ++fl, wb += npf, wr += npf) {
-        for (int j = 0; j < npf; ++j) work -= wb[j];
-        for (int j = 0; j < npf - 1; ++j) work -= wr[j];
-      }
-      return work;
+    case 2: return subtract_fibre_work_n<2>(work, wb, wr, nfl, npf);
+    case 3: return subtract_fibre_work_n<3>(work, wb, wr, nfl, npf);
+    case 4: return subtract_fibre_work_n<4>(work, wb, wr, nfl, npf);
+    case 5: return subtract_fibre_work_n<5>(work, wb, wr, nfl, npf);
+    default: return subtract_fibre_work_n<0>(work, wb, wr, nfl, npf);
   }
 }
 
@@ -429,21 +425,22 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
   double work = 0;
   std::int64_t nbad = 0;
   if (static_cast<int>(nthr) != react_nt_) deal_reactions(static_cast<int>(nthr));
-  // sig_xx + sig_yy + sig_zz of each element with fibre nodes, once (sigma_m, Eq. 25): the
-  // gather reads 8 B of an array that stays in L2, not a line of the stresses per node.
-  {
-    const std::int64_t nel = static_cast<std::int64_t>(el_.size());
-    double* es = elem_sigsum_.data();
-#pragma omp parallel for schedule(static)
-    for (std::int64_t q = 0; q < nel; ++q) {
-      const double* s6 = sig + 6 * static_cast<std::size_t>(el_[q]);
-      es[el_[q]] = s6[0] + s6[1] + s6[2];
-    }
-  }
   // The team is as large as the reactions were dealt for (else every element is gathered).
   int direct = 1;
 #pragma omp parallel reduction(+ : work, nbad)
   {
+    // sig_xx + sig_yy + sig_zz of each element with fibre nodes, once (sigma_m, Eq. 25): the
+    // gather reads 8 B of an array that stays in L2, not a line of the stresses per node. (The
+    // loop's barrier: every block below may read any element's.)
+    {
+      const std::int64_t nel = static_cast<std::int64_t>(el_.size());
+      double* es = elem_sigsum_.data();
+#pragma omp for schedule(static)
+      for (std::int64_t q = 0; q < nel; ++q) {
+        const double* s6 = sig + 6 * static_cast<std::size_t>(el_[q]);
+        es[el_[q]] = s6[0] + s6[1] + s6[2];
+      }
+    }
     // This thread's fibres as schedule(static) deals them: the same fibres, so the same partial
     // work sums, in the same order (fibre by fibre: its bonds, then its rods), as the one-loop form.
     const std::int64_t nt = omp_get_num_threads(), t = omp_get_thread_num();
