@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "solver/element_kernel.hpp"
 #include "solver/erosion_bound.hpp"
+#include "solver/ownership.hpp"
 #include "interface/semi_spring.hpp"
 #include "solver/spring_gather.hpp"
 
@@ -56,11 +57,6 @@ inline void store4(double* p, v4d x) { std::memcpy(p, &x, sizeof x); }
 // stay in L1/L2; 64 and 256 measured no faster (bench/changes.md, session 8).
 constexpr int kSpringBlock = 128;
 constexpr int kB = 3 * kSpringBlock;  // node pairs per block: the stride of the buffers' planes
-// Blocks a thread takes at a time in the element and spring loops. One at a time, each thread's
-// streams through the planes skip every other block (3 kB per plane in the spring loop), which
-// the hardware prefetchers follow badly: 2 threads on plain-1080 ran 6-15 % slower in the median
-// of 10-12 alternating rounds (session 7, bench/changes.md).
-constexpr int kDealt = 4;
 
 /// springs_intact's loop; kClosed: the block has broken pairs still paired, which may be closed cracks (the
 /// closed-crack branch has a square root and a division per lane, which a block of intact pairs,
@@ -243,12 +239,6 @@ __attribute__((target_clones("avx2", "default"))) int integrate_dofs(
   *vmax = std::max(*vmax, a);
   return 0;
 }
-
-// Block nodes per chunk of the spring forces' gather per node (the threads' unit of work).
-constexpr std::int64_t kNodeChunk = 1024;
-
-// Degrees of freedom per chunk of the integration (the threads' unit of work).
-constexpr std::int64_t kIntegrateChunk = 3 * 1024;
 
 // Symmetry node pairs between a prefetch of a pair's node data and its use (symmetry_forces).
 constexpr std::size_t kSymAhead = 24;
@@ -801,6 +791,16 @@ double Solver::estimate_dt() {
   return best;
 }
 
+const Ownership& Solver::ownership() {
+  const int nt = std::max(1, omp_get_max_threads());
+  if (own_.nt != nt) {
+    const std::int64_t nvs = static_cast<std::int64_t>(m_.num_vs());
+    own_ = own_by_elements(nt, static_cast<std::int64_t>(m_.num_concrete_elems), kElemBlock, m_.vs_elems.data(), 2,
+                           nvs, kSpringBlock, static_cast<std::int64_t>(m_.num_nodes()));
+  }
+  return own_;
+}
+
 void Solver::step() {
   std::fill(work_local_.begin(), work_local_.end(), 0.0);
   using clock = std::chrono::steady_clock;
@@ -845,15 +845,14 @@ void Solver::element_forces() {
   bool newly_eroded = false;
   const bool plastic = p_.plastic;
   const ElasticConsts ec{K_c_, G_c_}, ep{K_p_, G_p_};
-  const std::int64_t nblocks = (nce + kElemBlock - 1) / kElemBlock;
   std::int64_t n_scalar = 0;
-#pragma omp parallel reduction(+ : w_elem, w_damp, n_scalar) reduction(max : bad) reduction(|| : newly_eroded)
+  const Ownership& own = ownership();
+#pragma omp parallel num_threads(own.nt) reduction(+ : w_elem, w_damp, n_scalar) reduction(max : bad) reduction(|| : newly_eroded)
   {
     std::uint8_t slow[kElemBlock];
-    // Blocks dealt round-robin, kDealt at a time: the impact zone (yielding elements, broken
-    // pairs: the slow path) is spread over the threads, deterministically for a given thread count.
-#pragma omp for schedule(static, kDealt)
-    for (std::int64_t b = 0; b < nblocks; ++b) {
+    // This thread's element blocks (solver/ownership.hpp: the same elements every phase and step).
+    for (int t = omp_get_thread_num(); t < own.nt; t += omp_get_num_threads())
+    for (std::int64_t b = own.elem_block[t]; b < own.elem_block[t + 1]; ++b) {
       const std::int64_t e0 = b * kElemBlock, e1 = std::min(nce, e0 + kElemBlock);
       double w[2] = {0, 0};
       if (p_.scalar_kernels)
@@ -975,17 +974,16 @@ void Solver::spring_forces() {
   std::uint8_t* sbr = s_.sp_broken.data();
   const double a_damp = beta > 0 && dt > 0 ? beta / dt : 0.0;
   const std::int64_t npr = 3 * nvs;  // the planes' length
-  const std::int64_t nblocks = (nvs + kSpringBlock - 1) / kSpringBlock;
   double w_spring = 0, w_damp = 0;
   std::int64_t n_scalar = 0;
-#pragma omp parallel reduction(+ : w_spring, w_damp, n_scalar)
+  const Ownership& own = ownership();
+#pragma omp parallel num_threads(own.nt) reduction(+ : w_spring, w_damp, n_scalar)
   {
     // Per-block buffers of the pairs' normals, relative increments, constants and forces.
     double nrm[9 * kSpringBlock], dub[9 * kSpringBlock], brk[3 * kSpringBlock], slow[3 * kSpringBlock];
-    // Blocks dealt round-robin, kDealt at a time: the impact zone (yielding elements, broken
-    // pairs: the slow path) is spread over the threads, deterministically for a given thread count.
-#pragma omp for schedule(static, kDealt)
-    for (std::int64_t b = 0; b < nblocks; ++b) {
+    // This thread's spring blocks: the surfaces whose side a is one of its elements.
+    for (int t = omp_get_thread_num(); t < own.nt; t += omp_get_num_threads())
+    for (std::int64_t b = own.spring_block[t]; b < own.spring_block[t + 1]; ++b) {
       const std::int64_t s0 = b * kSpringBlock, s1 = std::min<std::int64_t>(nvs, s0 + kSpringBlock);
       const int np = static_cast<int>(3 * (s1 - s0));
       // Gather: the current normal of the a-side face (the pair's faces stay close while the
@@ -1044,11 +1042,10 @@ void Solver::spring_forces() {
   // Gather per node: the forces of its (at most) 3 pairs in the pairs' order, +F on side b and
   // -F on side a (negation is exact); an unused entry points at the zero pair after the last
   // (solver/spring_gather.hpp).
-  const std::int64_t nn = static_cast<std::int64_t>(m_.num_concrete_nodes);
-  const std::int64_t nchunk = (nn + kNodeChunk - 1) / kNodeChunk;
-#pragma omp parallel for schedule(static)
-  for (std::int64_t c = 0; c < nchunk; ++c)
-    spring_node_gather(c * kNodeChunk, std::min(nn, (c + 1) * kNodeChunk), node_pairs_.data(), node_side_a_.data(), pf, f_.data(),
+  // Each thread its own nodes (of its elements).
+#pragma omp parallel num_threads(own.nt)
+  for (int t = omp_get_thread_num(); t < own.nt; t += omp_get_num_threads())
+    spring_node_gather(own.node[t], own.node[t + 1], node_pairs_.data(), node_side_a_.data(), pf, f_.data(),
                        !p_.scalar_kernels);
 }
 
@@ -1120,9 +1117,10 @@ void Solver::contact_forces() {
   }
   // Positions of this step (u at t).
   x_.resize(s_.u.size());
-  const std::int64_t n = static_cast<std::int64_t>(s_.u.size());
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) x_[i] = m_.x0[i] + s_.u[i];
+  const Ownership& own = ownership();
+#pragma omp parallel num_threads(own.nt)
+  for (int t = omp_get_thread_num(); t < own.nt; t += omp_get_num_threads())
+    for (std::int64_t i = own.dof[t]; i < own.dof[t + 1]; ++i) x_[i] = m_.x0[i] + s_.u[i];
   double wf = contact_.apply(x_.data(), s_.v.data(), dt_, f_.data(), s_.contact_fs.data());
   work_local_[kWorkFriction] += wf;
 }
@@ -1142,10 +1140,11 @@ void Solver::integrate() {
   for (const std::int64_t j : fixed_dofs_) v[j] = 0.0;
   int nonfinite = 0;
   double vmax = 0;
-  const std::int64_t nd = 3 * nn, nchunk = (nd + kIntegrateChunk - 1) / kIntegrateChunk;
-#pragma omp parallel for schedule(static) reduction(| : nonfinite) reduction(max : vmax)
-  for (std::int64_t c = 0; c < nchunk; ++c) {
-    const std::int64_t j0 = c * kIntegrateChunk, j1 = std::min(nd, j0 + kIntegrateChunk);
+  // Each thread its own nodes' degrees of freedom (the projectile's: the last thread's).
+  const Ownership& own = ownership();
+#pragma omp parallel num_threads(own.nt) reduction(| : nonfinite) reduction(max : vmax)
+  for (int t = omp_get_thread_num(); t < own.nt; t += omp_get_num_threads()) {
+    const std::int64_t j0 = own.dof[t], j1 = own.dof[t + 1];
     nonfinite |= integrate_dofs(j1 - j0, dof_imass_.data() + j0, f + j0, dt, alpha, v + j0, u + j0, &vmax);
   }
   // No node has moved along any axis by more than this since the start (the projectile's nodes

@@ -15,6 +15,7 @@
 #include "material/mohr_coulomb.hpp"
 #include "model/model.hpp"
 #include "solver/fiber_coupling.hpp"
+#include "solver/ownership.hpp"
 #include "solver/run_params.hpp"
 
 namespace cdem {
@@ -107,6 +108,8 @@ class Solver {
   void contact_forces();
   void integrate();
   double estimate_dt();
+  /// The threads' parts of the step (solver/ownership.hpp), for omp_get_max_threads() threads.
+  const Ownership& ownership();
 
   const Model& m_;
   RunParams p_;
@@ -160,6 +163,7 @@ class Solver {
   ProjectileContact contact_;
   FiberCoupling fibers_;
   std::array<double, kPhaseCount> phase_s_{};
+  Ownership own_;  ///< ownership(): the threads' ranges, for own_.nt threads
 };
 
 }  // namespace cdem

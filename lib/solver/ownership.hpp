@@ -1,0 +1,39 @@
+// Which thread owns which part of a step's data: the same part in every phase of the step.
+//
+// A thread's elements, their block nodes (element e owns 4e .. 4e + 3), the virtual surfaces
+// whose first block (side a) is one of its elements, and those nodes' degrees of freedom. The
+// element loop writes the forces of its nodes, the spring loop adds its pairs' forces to them,
+// the integration reads them and writes the nodes' u and v, which the next step's element loop
+// reads: each thread reads back, from its own caches, what it wrote. With blocks dealt round-robin
+// to the threads instead, half of these lines were written by the other core: on a host whose two
+// cores share no cache (a round trip between them 560 ns), plain-1080 ran no faster on 2 threads
+// than on 1 (bench/changes.md, session 15).
+//
+// Only the place of each item's computation changes with the ownership, never its operations: a
+// force, a node's sum, an update is the same for any thread count. The per-thread partial work
+// sums (the energy budget's terms) follow the ranges, deterministically for a thread count.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace cdem {
+
+/// Per thread t of nt, its half-open ranges [x[t], x[t + 1]) (nt + 1 bounds each).
+struct Ownership {
+  int nt = 0;
+  std::vector<std::int64_t> elem_block;    ///< element blocks (of elem_block_size concrete elements)
+  std::vector<std::int64_t> spring_block;  ///< spring blocks (of spring_block_size virtual surfaces)
+  std::vector<std::int64_t> node;          ///< concrete block nodes
+  std::vector<std::int64_t> dof;           ///< degrees of freedom of all nodes (the projectile's: the last thread)
+};
+
+/// The ranges for nt threads: the element blocks split as OpenMP's schedule(static) deals them
+/// (nb / nt each, one more to the first nb % nt), the rest following the elements. vs_first: the
+/// first block (side a) of each virtual surface, non-decreasing (Model::vs_elems' a, as cdem-build
+/// orders them). nce concrete elements own the first 4 nce nodes; num_nodes counts all nodes.
+Ownership own_by_elements(int nt, std::int64_t nce, int elem_block_size, const std::int32_t* vs_first,
+                          std::int64_t vs_stride, std::int64_t nvs, int spring_block_size,
+                          std::int64_t num_nodes);
+
+}  // namespace cdem

@@ -1,0 +1,92 @@
+// The threads' parts of the step (solver/ownership.hpp): every element block, spring block, node
+// and degree of freedom belongs to exactly one thread, the parts follow the elements, and where an
+// item is computed never changes what it computes: a plastic, breaking impact ends in the same
+// state, bit for bit, on 1 to 4 threads.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <vector>
+
+#include "model/model.hpp"
+#include "solver/ownership.hpp"
+#include "solver/solver.hpp"
+#include "structured_mesh.hpp"
+#include "table1.hpp"
+
+using namespace cdem;
+
+namespace {
+
+// Bounds start at 0, end at n and never decrease.
+void expect_partition(const std::vector<std::int64_t>& b, int nt, std::int64_t n, const char* what) {
+  ASSERT_EQ(b.size(), static_cast<std::size_t>(nt + 1)) << what;
+  EXPECT_EQ(b.front(), 0) << what;
+  EXPECT_EQ(b.back(), n) << what;
+  for (int t = 0; t < nt; ++t) EXPECT_LE(b[t], b[t + 1]) << what << " thread " << t;
+}
+
+}  // namespace
+
+TEST(Ownership, EveryItemHasOneThreadAndThePartsFollowTheElements) {
+  // 1000 elements in blocks of 64, 2300 surfaces (blocks of 128) whose side a climbs through them
+  // unevenly, 4000 concrete block nodes and 37 projectile nodes.
+  const std::int64_t nce = 1000, nvs = 2300, nn = 4 * nce + 37;
+  std::vector<std::int32_t> vs(2 * nvs);
+  for (std::int64_t s = 0; s < nvs; ++s) {
+    vs[2 * s] = static_cast<std::int32_t>((s * s / nvs) * nce / nvs);  // side a, non-decreasing
+    vs[2 * s + 1] = static_cast<std::int32_t>(nce - 1);
+  }
+  const std::int64_t neb = (nce + 63) / 64, nsb = (nvs + 127) / 128;
+  for (int nt = 1; nt <= 20; ++nt) {  // up to more threads than element blocks
+    const Ownership o = own_by_elements(nt, nce, 64, vs.data(), 2, nvs, 128, nn);
+    EXPECT_EQ(o.nt, nt);
+    expect_partition(o.elem_block, nt, neb, "element blocks");
+    expect_partition(o.spring_block, nt, nsb, "spring blocks");
+    expect_partition(o.node, nt, 4 * nce, "nodes");
+    expect_partition(o.dof, nt, 3 * nn, "degrees of freedom");
+    for (int t = 0; t < nt; ++t) {
+      // As schedule(static) deals the element blocks.
+      EXPECT_EQ(o.elem_block[t + 1] - o.elem_block[t], neb / nt + (t < neb % nt ? 1 : 0)) << nt << " threads";
+      if (t == 0) continue;
+      const std::int64_t e = std::min(nce, o.elem_block[t] * 64);  // thread t's first element
+      EXPECT_EQ(o.node[t], 4 * e);
+      EXPECT_EQ(o.dof[t], 12 * e);
+      // Its first spring block is the first whose first surface's side a is one of its elements.
+      const std::int64_t b = o.spring_block[t];
+      if (b < nsb) EXPECT_GE(vs[2 * 128 * b], e) << nt << " threads, thread " << t;
+      if (b > 0) EXPECT_LT(vs[2 * 128 * (b - 1)], e) << nt << " threads, thread " << t;
+    }
+  }
+}
+
+TEST(Ownership, PlasticBreakingImpactIsTheSameForAnyThreadCount) {
+  // Enough elements for several blocks per thread, a projectile fast enough to yield and break.
+  TetMesh mesh = test::box_mesh(8, 8, 6, {0, 0, -0.03}, {0.04, 0.04, 0}, Part::Target);
+  test::append(mesh, test::box_mesh(2, 2, 3, {0.0, 0.0, 0}, {0.006, 0.006, 0.012}, Part::Projectile));
+  ModelParams mp;
+  mp.velocity = 600;
+  Model m = build_model(mesh, test::kConcrete, test::kSteel, mp);
+  ASSERT_GT(m.num_concrete_elems, 4u * 64u) << "too few element blocks for 4 threads";
+  RunParams p;
+  p.stop_at_rest = false;
+  const int threads0 = omp_get_max_threads();
+  std::vector<std::vector<double>> u, v, sig;
+  std::vector<std::vector<std::uint8_t>> broken;
+  for (int nt = 1; nt <= 4; ++nt) {
+    omp_set_num_threads(nt);
+    Solver s(m, p);
+    while (s.state().time < 1.5e-5) s.step();
+    if (nt == 1) EXPECT_GT(s.broken_springs(), 0) << "the impact must break springs";
+    u.push_back(s.state().u);
+    v.push_back(s.state().v);
+    sig.push_back(s.state().sig);
+    broken.push_back(s.state().sp_broken);
+  }
+  omp_set_num_threads(threads0);
+  for (int k = 1; k < 4; ++k) {
+    EXPECT_TRUE(u[k] == u[0]) << k + 1 << " threads: displacements differ from 1 thread";
+    EXPECT_TRUE(v[k] == v[0]) << k + 1 << " threads: velocities differ from 1 thread";
+    EXPECT_TRUE(sig[k] == sig[0]) << k + 1 << " threads: stresses differ from 1 thread";
+    EXPECT_TRUE(broken[k] == broken[0]) << k + 1 << " threads: broken springs differ from 1 thread";
+  }
+}
