@@ -28,6 +28,12 @@ struct Ownership {
   std::vector<std::int64_t> dof;           ///< degrees of freedom of all nodes (the projectile's: the last thread)
 };
 
+/// Items listed by owning thread: thread t's are list[start[t] .. start[t + 1]), in their order.
+struct OwnedItems {
+  std::vector<std::int64_t> start;
+  std::vector<std::int32_t> list;
+};
+
 /// The ranges for nt threads: the element blocks split as OpenMP's schedule(static) deals them
 /// (nb / nt each, one more to the first nb % nt), the rest following the elements. vs_first: the
 /// first block (side a) of each virtual surface, non-decreasing (Model::vs_elems' a, as cdem-build
@@ -35,5 +41,16 @@ struct Ownership {
 Ownership own_by_elements(int nt, std::int64_t nce, int elem_block_size, const std::int32_t* vs_first,
                           std::int64_t vs_stride, std::int64_t nvs, int spring_block_size,
                           std::int64_t num_nodes);
+
+/// Bounds (o.nt + 1) of n items in groups of `group` whose element elem[stride i] is
+/// non-decreasing: thread t's are the groups whose first item's element is one of its elements.
+/// Where elem decreases somewhere, the groups are split as schedule(static) deals them (correct,
+/// with less locality).
+std::vector<std::int64_t> items_by_element(const Ownership& o, std::int64_t nce, int elem_block_size,
+                                           const std::int32_t* elem, std::int64_t stride, std::int64_t n, int group);
+
+/// The n items whose element is elem[i], each to the thread that owns its element, in any order.
+OwnedItems items_of_elements(const Ownership& o, std::int64_t nce, int elem_block_size, const std::int32_t* elem,
+                             std::int64_t n);
 
 }  // namespace cdem

@@ -795,8 +795,13 @@ const Ownership& Solver::ownership() {
   const int nt = std::max(1, omp_get_max_threads());
   if (own_.nt != nt) {
     const std::int64_t nvs = static_cast<std::int64_t>(m_.num_vs());
-    own_ = own_by_elements(nt, static_cast<std::int64_t>(m_.num_concrete_elems), kElemBlock, m_.vs_elems.data(), 2,
-                           nvs, kSpringBlock, static_cast<std::int64_t>(m_.num_nodes()));
+    const std::int64_t nce = static_cast<std::int64_t>(m_.num_concrete_elems);
+    own_ = own_by_elements(nt, nce, kElemBlock, m_.vs_elems.data(), 2, nvs, kSpringBlock,
+                           static_cast<std::int64_t>(m_.num_nodes()));
+    // The symmetry faces by the element of their first block node (element e owns 4e .. 4e + 3).
+    std::vector<std::int32_t> face_elem(m_.num_sym());
+    for (std::size_t sf = 0; sf < face_elem.size(); ++sf) face_elem[sf] = m_.sym_nodes[3 * sf] / 4;
+    own_sym_ = items_of_elements(own_, nce, kElemBlock, face_elem.data(), static_cast<std::int64_t>(face_elem.size()));
   }
   return own_;
 }
@@ -1067,42 +1072,53 @@ void Solver::symmetry_forces() {
   double* sfn = s_.sym_fn.data();
   std::uint8_t* sbr = s_.sym_broken.data();
   double w_spring = 0, w_damp = 0;
-  for (std::size_t p = 0; p < np; ++p) {
-    if (p + kSymAhead < np) {
-      // The faces' nodes are sparse in the node arrays (the blocks on the symmetry planes): the
-      // loads of v waited for memory (18 % of this loop's samples on one instruction, perf).
-      __builtin_prefetch(v + dof[p + kSymAhead]);
-      __builtin_prefetch(f + dof[p + kSymAhead], 1);
-    }
-    const std::int32_t o = dof[p];
-    const double kn = kc[2 * p], TA = kc[2 * p + 1];
-    const double dopen = 2.0 * v[o] * dt;
-    sdn[p] += dopen;
-    double fn = sfn[p];
-    bool active = true;
-    if (!sbr[p]) {
-      fn -= kn * dopen;
-      if (breakable && -fn >= TA) {
+  // Each thread the faces of its elements, in the faces' order (their pairs' nodes are its own; a
+  // degree of freedom belongs to one pair only: a block has one face on a plane).
+  const Ownership& own = ownership();
+  const std::int32_t* faces = own_sym_.list.data();
+#pragma omp parallel num_threads(own.nt) reduction(+ : w_spring, w_damp)
+  for (int t = omp_get_thread_num(); t < own.nt; t += omp_get_num_threads()) {
+    const std::int64_t ib = own_sym_.start[t + 1];
+    for (std::int64_t i = own_sym_.start[t]; i < ib; ++i)
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t p = 3 * static_cast<std::size_t>(faces[i]) + k;
+      if (i + static_cast<std::int64_t>(kSymAhead / 3) < ib) {
+        // The faces' nodes are sparse in the node arrays (the blocks on the symmetry planes): the
+        // loads of v waited for memory (18 % of this loop's samples on one instruction, perf).
+        const std::size_t q = 3 * static_cast<std::size_t>(faces[i + kSymAhead / 3]) + k;
+        __builtin_prefetch(v + dof[q]);
+        __builtin_prefetch(f + dof[q], 1);
+      }
+      const std::int32_t o = dof[p];
+      const double kn = kc[2 * p], TA = kc[2 * p + 1];
+      const double dopen = 2.0 * v[o] * dt;
+      sdn[p] += dopen;
+      double fn = sfn[p];
+      bool active = true;
+      if (!sbr[p]) {
+        fn -= kn * dopen;
+        if (breakable && -fn >= TA) {
+          fn = 0.0;
+          sbr[p] = 1;
+          active = false;
+        }
+      } else if (sdn[p] < 0) {
+        // The crack closed: contact with the mirror image. The mirror node is exactly the
+        // node's image, so this pairing never goes astray: no node crosses the plane, broken
+        // or eroded.
+        fn = -kn * sdn[p];
+      } else {
         fn = 0.0;
-        sbr[p] = 1;
         active = false;
       }
-    } else if (sdn[p] < 0) {
-      // The crack closed: contact with the mirror image. The mirror node is exactly the
-      // node's image, so this pairing never goes astray: no node crosses the plane, broken
-      // or eroded.
-      fn = -kn * sdn[p];
-    } else {
-      fn = 0.0;
-      active = false;
+      sfn[p] = fn;
+      const double fd = active && dt > 0 ? -beta * kn * dopen / dt : 0.0;
+      // Compression pushes the node off the plane, into the quarter.
+      f[o] += fn + fd;
+      // This quarter's share of the pair's work (the mirror does the other half).
+      w_spring -= 0.5 * fn * dopen;
+      w_damp -= 0.5 * fd * dopen;
     }
-    sfn[p] = fn;
-    const double fd = active && dt > 0 ? -beta * kn * dopen / dt : 0.0;
-    // Compression pushes the node off the plane, into the quarter.
-    f[o] += fn + fd;
-    // This quarter's share of the pair's work (the mirror does the other half).
-    w_spring -= 0.5 * fn * dopen;
-    w_damp -= 0.5 * fd * dopen;
   }
   work_local_[kWorkSpring] += w_spring;
   work_local_[kWorkDamp] += w_damp;

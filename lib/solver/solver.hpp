@@ -164,6 +164,7 @@ class Solver {
   FiberCoupling fibers_;
   std::array<double, kPhaseCount> phase_s_{};
   Ownership own_;  ///< ownership(): the threads' ranges, for own_.nt threads
+  OwnedItems own_sym_;  ///< ownership(): the symmetry faces of each thread's elements
 };
 
 }  // namespace cdem
