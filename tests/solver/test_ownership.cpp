@@ -59,19 +59,44 @@ TEST(Ownership, EveryItemHasOneThreadAndThePartsFollowTheElements) {
   }
 }
 
+TEST(Ownership, ItemsInAnyOrderGoToTheirElementsThreadInTheirOrder) {
+  // 500 items (symmetry faces) whose elements jump about among 1000.
+  const std::int64_t nce = 1000, n = 500;
+  std::vector<std::int32_t> elem(n);
+  for (std::int64_t i = 0; i < n; ++i) elem[i] = static_cast<std::int32_t>((i * 7919) % nce);
+  std::vector<std::int32_t> vs(2, 0);
+  for (int nt = 1; nt <= 20; ++nt) {
+    const Ownership o = own_by_elements(nt, nce, 64, vs.data(), 2, 1, 128, 4 * nce);
+    const OwnedItems r = items_of_elements(o, nce, 64, elem.data(), n);
+    expect_partition(r.start, nt, n, "items");
+    std::vector<int> seen(n, 0);
+    for (int t = 0; t < nt; ++t)
+      for (std::int64_t j = r.start[t]; j < r.start[t + 1]; ++j) {
+        const std::int32_t i = r.list[j];
+        ++seen[i];
+        EXPECT_GE(4 * elem[i], o.node[t]) << "item " << i << " not on its element's thread";
+        EXPECT_LT(4 * elem[i], o.node[t + 1]) << "item " << i << " not on its element's thread";
+        if (j > r.start[t]) EXPECT_LT(r.list[j - 1], i) << "thread " << t << "'s items out of their order";
+      }
+    for (std::int64_t i = 0; i < n; ++i) EXPECT_EQ(seen[i], 1) << "item " << i;
+  }
+}
+
 TEST(Ownership, PlasticBreakingImpactIsTheSameForAnyThreadCount) {
   // Enough elements for several blocks per thread, a projectile fast enough to yield and break.
   TetMesh mesh = test::box_mesh(8, 8, 6, {0, 0, -0.03}, {0.04, 0.04, 0}, Part::Target);
   test::append(mesh, test::box_mesh(2, 2, 3, {0.0, 0.0, 0}, {0.006, 0.006, 0.012}, Part::Projectile));
   ModelParams mp;
-  mp.velocity = 600;
+  mp.velocity = 600;  // a quarter model: symmetry faces on x = 0 and y = 0
   Model m = build_model(mesh, test::kConcrete, test::kSteel, mp);
   ASSERT_GT(m.num_concrete_elems, 4u * 64u) << "too few element blocks for 4 threads";
+  ASSERT_GT(m.num_sym(), 0u);
   RunParams p;
   p.stop_at_rest = false;
   const int threads0 = omp_get_max_threads();
   std::vector<std::vector<double>> u, v, sig;
   std::vector<std::vector<std::uint8_t>> broken;
+  std::vector<std::vector<double>> sym;
   for (int nt = 1; nt <= 4; ++nt) {
     omp_set_num_threads(nt);
     Solver s(m, p);
@@ -81,6 +106,7 @@ TEST(Ownership, PlasticBreakingImpactIsTheSameForAnyThreadCount) {
     v.push_back(s.state().v);
     sig.push_back(s.state().sig);
     broken.push_back(s.state().sp_broken);
+    sym.push_back(s.state().sym_fn);
   }
   omp_set_num_threads(threads0);
   for (int k = 1; k < 4; ++k) {
@@ -88,5 +114,6 @@ TEST(Ownership, PlasticBreakingImpactIsTheSameForAnyThreadCount) {
     EXPECT_TRUE(v[k] == v[0]) << k + 1 << " threads: velocities differ from 1 thread";
     EXPECT_TRUE(sig[k] == sig[0]) << k + 1 << " threads: stresses differ from 1 thread";
     EXPECT_TRUE(broken[k] == broken[0]) << k + 1 << " threads: broken springs differ from 1 thread";
+    EXPECT_TRUE(sym[k] == sym[0]) << k + 1 << " threads: symmetry forces differ from 1 thread";
   }
 }
