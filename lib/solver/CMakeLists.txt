@@ -6,7 +6,9 @@ target_sources(cdem PRIVATE solver.cpp run.cpp options.cpp fiber_coupling.cpp sp
 # solver.cpp: sqrt without errno (errno is never read), so that the spring kernel's closed-crack
 # branch (springs_intact) stays a vector loop: with errno, GCC guards each sqrt with a branch.
 # -Wno-psabi: the element pass's 4-double helpers return vectors; they are inlined into its clones.
-set_source_files_properties(solver.cpp TARGET_DIRECTORY cdem PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-Wno-psabi")
+# -ffp-contract=off: the element pass's AVX-512 clone has FMA (part of AVX512F) and must not fuse
+# a * b + c (the avx2 and default clones have none: the option changes nothing in them).
+set_source_files_properties(solver.cpp TARGET_DIRECTORY cdem PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-Wno-psabi;-ffp-contract=off")
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=x86-64-v3 CDEM_HAVE_MARCH_X86_64_V3)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CDEM_HAVE_MARCH_X86_64_V3)

@@ -266,8 +266,8 @@ inline void transpose4(v4d r[4]) {
 /// mc_surely_elastic clears (elastic with the material law of Eq. 7: no principal stresses
 /// needed). The elements' data are first copied into planes (one per component, kElemLanes
 /// elements each: x0 + u, v, the erosion pre-check's constants, V0, alive, stress, C and T), then
-/// a straight-line pass over the lanes that the compiler vectorises 4 wide (AVX2 clone where the
-/// CPU has it, no FMA: each lane does element_kernel's operations in its order, so the results
+/// a straight-line pass over the lanes that the compiler vectorises 4 wide (AVX2 clone) or 8 (AVX-512
+/// clone) where the CPU has it, with no FMA: each lane does element_kernel's operations in its order, so the results
 /// are bit-identical to it), then the forces and stresses are copied back. (Read in place, with a
 /// stride of 12, GCC 12 does not vectorise the loop at all.) Any other element is flagged in slow[e - e0] with its stress untouched, for
 /// element_kernel itself. mc: the Mohr-Coulomb law (nullptr: linear elastic with ec, as
@@ -371,7 +371,12 @@ void elements_elastic_lanes(int n, const double* __restrict in, double* __restri
   }
 }
 
-__attribute__((target_clones("avx2", "default"))) void elements_elastic(
+// The AVX-512 clone (8 lanes; FMA not fused: -ffp-contract=off, lib/solver/CMakeLists.txt) ran the
+// element phase of plain-1080 in 22.4-24.7 ns per element-step against 27.6-29.3 for the AVX2
+// one on an AVX-512 host (1 thread; session 15, bench/changes.md); the same bits. The spring
+// kernel's and the integration's AVX-512 clones were measured no faster (the integration slower)
+// and are not built.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void elements_elastic(
     std::int64_t e0, std::int64_t e1, const double* __restrict x0, const double* __restrict u,
     const double* __restrict v, const double* __restrict dm0inv, const float* __restrict erosion_pre,
     const double* __restrict v0,
