@@ -28,7 +28,9 @@ Ownership own_by_elements(int nt, std::int64_t nce, int elem_block_size, const s
   // one of thread t's elements (blocks are never split).
   o.spring_block = items_by_element(o, nce, elem_block_size, vs_first, vs_stride, nvs, spring_block_size);
   o.node[nt] = 4 * nce;
-  o.dof[nt] = 3 * num_nodes;
+  o.dof[nt] = 12 * nce;
+  o.rest_dof_begin = 12 * nce;
+  o.rest_dof_end = 3 * num_nodes;
   return o;
 }
 

@@ -25,7 +25,11 @@ struct Ownership {
   std::vector<std::int64_t> elem_block;    ///< element blocks (of elem_block_size concrete elements)
   std::vector<std::int64_t> spring_block;  ///< spring blocks (of spring_block_size virtual surfaces)
   std::vector<std::int64_t> node;          ///< concrete block nodes
-  std::vector<std::int64_t> dof;           ///< degrees of freedom of all nodes (the projectile's: the last thread)
+  std::vector<std::int64_t> dof;           ///< degrees of freedom of the concrete block nodes
+  /// The other nodes' degrees of freedom (the projectile's), [rest_dof_begin, rest_dof_end):
+  /// thread 0's, the thread that runs the step's serial work on them (the rigid body's motion,
+  /// the contact), so that they stay in its cache.
+  std::int64_t rest_dof_begin = 0, rest_dof_end = 0;
 };
 
 /// Items listed by owning thread: thread t's are list[start[t] .. start[t + 1]), in their order.

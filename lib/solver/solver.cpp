@@ -1140,8 +1140,11 @@ void Solver::contact_forces() {
   x_.resize(s_.u.size());
   const Ownership& own = ownership();
 #pragma omp parallel num_threads(own.nt)
-  for (int t = omp_get_thread_num(); t < own.nt; t += omp_get_num_threads())
+  for (int t = omp_get_thread_num(); t < own.nt; t += omp_get_num_threads()) {
     for (std::int64_t i = own.dof[t]; i < own.dof[t + 1]; ++i) x_[i] = m_.x0[i] + s_.u[i];
+    if (t == 0)
+      for (std::int64_t i = own.rest_dof_begin; i < own.rest_dof_end; ++i) x_[i] = m_.x0[i] + s_.u[i];
+  }
   double wf = contact_.apply(x_.data(), s_.v.data(), dt_, f_.data(), s_.contact_fs.data());
   work_local_[kWorkFriction] += wf;
 }
@@ -1161,12 +1164,16 @@ void Solver::integrate() {
   for (const std::int64_t j : fixed_dofs_) v[j] = 0.0;
   int nonfinite = 0;
   double vmax = 0;
-  // Each thread its own nodes' degrees of freedom (the projectile's: the last thread's).
+  // Each thread its own nodes' degrees of freedom (the projectile's: thread 0's).
   const Ownership& own = ownership();
 #pragma omp parallel num_threads(own.nt) reduction(| : nonfinite) reduction(max : vmax)
   for (int t = omp_get_thread_num(); t < own.nt; t += omp_get_num_threads()) {
     const std::int64_t j0 = own.dof[t], j1 = own.dof[t + 1];
     nonfinite |= integrate_dofs(j1 - j0, dof_imass_.data() + j0, f + j0, dt, alpha, v + j0, u + j0, &vmax);
+    if (t == 0) {  // the projectile's, which the serial rigid-body motion below reads and writes
+      const std::int64_t r0 = own.rest_dof_begin, r1 = own.rest_dof_end;
+      nonfinite |= integrate_dofs(r1 - r0, dof_imass_.data() + r0, f + r0, dt, alpha, v + r0, u + r0, &vmax);
+    }
   }
   // No node has moved along any axis by more than this since the start (the projectile's nodes
   // are counted before their rigid-body correction below; they are not contact candidates).

@@ -43,7 +43,9 @@ TEST(Ownership, EveryItemHasOneThreadAndThePartsFollowTheElements) {
     expect_partition(o.elem_block, nt, neb, "element blocks");
     expect_partition(o.spring_block, nt, nsb, "spring blocks");
     expect_partition(o.node, nt, 4 * nce, "nodes");
-    expect_partition(o.dof, nt, 3 * nn, "degrees of freedom");
+    expect_partition(o.dof, nt, 12 * nce, "degrees of freedom");
+    EXPECT_EQ(o.rest_dof_begin, 12 * nce);  // the projectile's nodes: thread 0's
+    EXPECT_EQ(o.rest_dof_end, 3 * nn);
     for (int t = 0; t < nt; ++t) {
       // As schedule(static) deals the element blocks.
       EXPECT_EQ(o.elem_block[t + 1] - o.elem_block[t], neb / nt + (t < neb % nt ? 1 : 0)) << nt << " threads";
