@@ -1084,45 +1084,46 @@ void Solver::symmetry_forces() {
 #pragma omp parallel num_threads(own.nt) reduction(+ : w_spring, w_damp)
   for (int t = omp_get_thread_num(); t < own.nt; t += omp_get_num_threads()) {
     const std::int64_t ib = own_sym_.start[t + 1];
-    for (std::int64_t i = own_sym_.start[t]; i < ib; ++i)
-    for (int k = 0; k < 3; ++k) {
-      const std::size_t p = 3 * static_cast<std::size_t>(faces[i]) + k;
-      if (i + static_cast<std::int64_t>(kSymAhead / 3) < ib) {
-        // The faces' nodes are sparse in the node arrays (the blocks on the symmetry planes): the
-        // loads of v waited for memory (18 % of this loop's samples on one instruction, perf).
-        const std::size_t q = 3 * static_cast<std::size_t>(faces[i + kSymAhead / 3]) + k;
-        __builtin_prefetch(v + dof[q]);
-        __builtin_prefetch(f + dof[q], 1);
-      }
-      const std::int32_t o = dof[p];
-      const double kn = kc[2 * p], TA = kc[2 * p + 1];
-      const double dopen = 2.0 * v[o] * dt;
-      sdn[p] += dopen;
-      double fn = sfn[p];
-      bool active = true;
-      if (!sbr[p]) {
-        fn -= kn * dopen;
-        if (breakable && -fn >= TA) {
+    for (std::int64_t i = own_sym_.start[t]; i < ib; ++i) {
+      for (int k = 0; k < 3; ++k) {
+        const std::size_t p = 3 * static_cast<std::size_t>(faces[i]) + k;
+        if (i + static_cast<std::int64_t>(kSymAhead / 3) < ib) {
+          // The faces' nodes are sparse in the node arrays (the blocks on the symmetry planes): the
+          // loads of v waited for memory (18 % of this loop's samples on one instruction, perf).
+          const std::size_t q = 3 * static_cast<std::size_t>(faces[i + kSymAhead / 3]) + k;
+          __builtin_prefetch(v + dof[q]);
+          __builtin_prefetch(f + dof[q], 1);
+        }
+        const std::int32_t o = dof[p];
+        const double kn = kc[2 * p], TA = kc[2 * p + 1];
+        const double dopen = 2.0 * v[o] * dt;
+        sdn[p] += dopen;
+        double fn = sfn[p];
+        bool active = true;
+        if (!sbr[p]) {
+          fn -= kn * dopen;
+          if (breakable && -fn >= TA) {
+            fn = 0.0;
+            sbr[p] = 1;
+            active = false;
+          }
+        } else if (sdn[p] < 0) {
+          // The crack closed: contact with the mirror image. The mirror node is exactly the
+          // node's image, so this pairing never goes astray: no node crosses the plane, broken
+          // or eroded.
+          fn = -kn * sdn[p];
+        } else {
           fn = 0.0;
-          sbr[p] = 1;
           active = false;
         }
-      } else if (sdn[p] < 0) {
-        // The crack closed: contact with the mirror image. The mirror node is exactly the
-        // node's image, so this pairing never goes astray: no node crosses the plane, broken
-        // or eroded.
-        fn = -kn * sdn[p];
-      } else {
-        fn = 0.0;
-        active = false;
+        sfn[p] = fn;
+        const double fd = active && dt > 0 ? -beta * kn * dopen / dt : 0.0;
+        // Compression pushes the node off the plane, into the quarter.
+        f[o] += fn + fd;
+        // This quarter's share of the pair's work (the mirror does the other half).
+        w_spring -= 0.5 * fn * dopen;
+        w_damp -= 0.5 * fd * dopen;
       }
-      sfn[p] = fn;
-      const double fd = active && dt > 0 ? -beta * kn * dopen / dt : 0.0;
-      // Compression pushes the node off the plane, into the quarter.
-      f[o] += fn + fd;
-      // This quarter's share of the pair's work (the mirror does the other half).
-      w_spring -= 0.5 * fn * dopen;
-      w_damp -= 0.5 * fd * dopen;
     }
   }
   work_local_[kWorkSpring] += w_spring;
