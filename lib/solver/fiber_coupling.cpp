@@ -13,6 +13,7 @@
 #include "core/planes.hpp"
 #include "fiber/coupling_block.hpp"
 #include "model/model.hpp"
+#include "solver/ownership.hpp"
 
 namespace cdem {
 
@@ -242,18 +243,6 @@ double subtract_fibre_work(double work, const double* wb, const double* wr, int 
   }
 }
 
-// Thread t's fibres [first, second) of nfib over nt threads, as schedule(static) deals them:
-// nfib / nt each, one more for the first nfib % nt threads (forces() and deal_reactions).
-std::pair<std::int64_t, std::int64_t> fibre_range(std::int64_t nfib, std::int64_t nt, std::int64_t t) {
-  std::int64_t cnt = nfib / nt, extra = nfib % nt;
-  if (t < extra) {
-    ++cnt;
-    extra = 0;
-  }
-  const std::int64_t lo = cnt * t + extra;
-  return {lo, lo + cnt};
-}
-
 }  // namespace
 
 void FiberCoupling::deal_reactions(int nt) {
@@ -262,7 +251,7 @@ void FiberCoupling::deal_reactions(int nt) {
   std::fill(slot_of_elem_.begin(), slot_of_elem_.end(), -1);
   std::vector<std::int32_t> owner(nfib_);  // per fibre: the thread forces() deals it to
   for (int t = 0; t < nt; ++t) {
-    const auto [lo, hi] = fibre_range(static_cast<std::int64_t>(nfib_), nt, t);
+    const auto [lo, hi] = static_share(static_cast<std::int64_t>(nfib_), nt, t);
     std::fill(owner.begin() + lo, owner.begin() + hi, t);
   }
   gathered_ = 0;
@@ -441,12 +430,12 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
         es[el_[q]] = s6[0] + s6[1] + s6[2];
       }
     }
-    // This thread's fibres as schedule(static) deals them: the same fibres, so the same partial
+    // This thread's fibres as schedule(static) deals them (static_share): the same fibres, so the same partial
     // work sums, in the same order (fibre by fibre: its bonds, then its rods), as the one-loop form.
     const std::int64_t nt = omp_get_num_threads(), t = omp_get_thread_num();
     const bool react_here = nt == react_nt_;
     if (t == 0) direct = react_here;
-    const auto [flo, fhi] = fibre_range(nfib, nt, t);
+    const auto [flo, fhi] = static_share(nfib, nt, t);
     const std::size_t kend = static_cast<std::size_t>(fhi) * npf;
     const std::size_t bn = static_cast<std::size_t>(block_fibres_) * npf;  // nodes per block
     // Per block: bond work, due (3 planes of nk), sigma sum per node; per node pair: rod work,

@@ -17,8 +17,7 @@ Ownership own_by_elements(int nt, std::int64_t nce, int elem_block_size, const s
   o.elem_block.assign(nt + 1, 0);
   o.node.assign(nt + 1, 0);
   o.dof.assign(nt + 1, 0);
-  for (int t = 0; t < nt; ++t)  // schedule(static): nb / nt each, one more for the first nb % nt
-    o.elem_block[t + 1] = o.elem_block[t] + neb / nt + (t < neb % nt ? 1 : 0);
+  for (int t = 0; t < nt; ++t) o.elem_block[t + 1] = static_share(neb, nt, t).second;
   for (int t = 1; t < nt; ++t) {
     const std::int64_t e = std::min(nce, o.elem_block[t] * elem_block_size);  // thread t's first element
     o.node[t] = 4 * e;
@@ -41,7 +40,7 @@ std::vector<std::int64_t> items_by_element(const Ownership& o, std::int64_t nce,
   b[0] = 0;
   for (std::int64_t g = 1; g < ng; ++g)
     if (elem[stride * g * group] < elem[stride * (g - 1) * group]) {  // not in element order
-      for (int t = 0; t < o.nt; ++t) b[t + 1] = b[t] + ng / o.nt + (t < ng % o.nt ? 1 : 0);
+      for (int t = 0; t < o.nt; ++t) b[t + 1] = static_share(ng, o.nt, t).second;
       return b;
     }
   for (int t = 1; t < o.nt; ++t) {

@@ -14,10 +14,20 @@
 // sums (the energy budget's terms) follow the ranges, deterministically for a thread count.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace cdem {
+
+/// Thread t's share [first, second) of n items over nt threads, as OpenMP's schedule(static)
+/// deals them: n / nt each, one more for the first n % nt threads.
+inline std::pair<std::int64_t, std::int64_t> static_share(std::int64_t n, std::int64_t nt, std::int64_t t) {
+  const std::int64_t cnt = n / nt + (t < n % nt ? 1 : 0);
+  const std::int64_t lo = t * (n / nt) + std::min(t, n % nt);
+  return {lo, lo + cnt};
+}
 
 /// Per thread t of nt, its half-open ranges [x[t], x[t + 1]) (nt + 1 bounds each).
 struct Ownership {
@@ -38,8 +48,8 @@ struct OwnedItems {
   std::vector<std::int32_t> list;
 };
 
-/// The ranges for nt threads: the element blocks split as OpenMP's schedule(static) deals them
-/// (nb / nt each, one more to the first nb % nt), the rest following the elements. vs_first: the
+/// The ranges for nt threads: the element blocks split as static_share deals them, the rest
+/// following the elements. vs_first: the
 /// first block (side a) of each virtual surface, non-decreasing (Model::vs_elems' a, as cdem-build
 /// orders them). nce concrete elements own the first 4 nce nodes; num_nodes counts all nodes.
 Ownership own_by_elements(int nt, std::int64_t nce, int elem_block_size, const std::int32_t* vs_first,
@@ -48,8 +58,8 @@ Ownership own_by_elements(int nt, std::int64_t nce, int elem_block_size, const s
 
 /// Bounds (o.nt + 1) of n items in groups of `group` whose element elem[stride i] is
 /// non-decreasing: thread t's are the groups whose first item's element is one of its elements.
-/// Where elem decreases somewhere, the groups are split as schedule(static) deals them (correct,
-/// with less locality).
+/// Where elem decreases somewhere, the groups are split by static_share (correct, with less
+/// locality).
 std::vector<std::int64_t> items_by_element(const Ownership& o, std::int64_t nce, int elem_block_size,
                                            const std::int32_t* elem, std::int64_t stride, std::int64_t n, int group);
 

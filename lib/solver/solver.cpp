@@ -12,7 +12,6 @@
 #include "core/error.hpp"
 #include "solver/element_kernel.hpp"
 #include "solver/erosion_bound.hpp"
-#include "solver/ownership.hpp"
 #include "interface/semi_spring.hpp"
 #include "solver/spring_gather.hpp"
 
