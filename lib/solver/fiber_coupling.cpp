@@ -245,13 +245,21 @@ double subtract_fibre_work(double work, const double* wb, const double* wr, int 
 
 }  // namespace
 
+std::pair<std::int64_t, std::int64_t> FiberCoupling::fibre_share(std::int64_t nt, std::int64_t t) const {
+  // Whole blocks of block_fibres_ fibres, as schedule(static) deals the blocks: a block is the unit
+  // of the work sums (forces()), whatever the thread count.
+  const std::int64_t nfib = static_cast<std::int64_t>(nfib_), bf = block_fibres_;
+  const auto [blo, bhi] = static_share((nfib + bf - 1) / bf, nt, t);
+  return {std::min(nfib, blo * bf), std::min(nfib, bhi * bf)};
+}
+
 void FiberCoupling::deal_reactions(int nt) {
   // An element with fibre nodes of more than one thread's fibres is gathered after the loop
   // (slot -1); the others are summed in the loop, by their one thread.
   std::fill(slot_of_elem_.begin(), slot_of_elem_.end(), -1);
   std::vector<std::int32_t> owner(nfib_);  // per fibre: the thread forces() deals it to
   for (int t = 0; t < nt; ++t) {
-    const auto [lo, hi] = static_share(static_cast<std::int64_t>(nfib_), nt, t);
+    const auto [lo, hi] = fibre_share(nt, t);
     std::fill(owner.begin() + lo, owner.begin() + hi, t);
   }
   gathered_ = 0;
@@ -414,9 +422,13 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
   double work = 0;
   std::int64_t nbad = 0;
   if (static_cast<int>(nthr) != react_nt_) deal_reactions(static_cast<int>(nthr));
+  // Each block's work (its fibres' bonds, then rods, fibre by fibre), summed in the blocks' order
+  // after the loop: the same bits for any thread count.
+  block_work_.resize(static_cast<std::size_t>((nfib + block_fibres_ - 1) / block_fibres_));
+  double* bwk = block_work_.data();
   // The team is as large as the reactions were dealt for (else every element is gathered).
   int direct = 1;
-#pragma omp parallel reduction(+ : work, nbad)
+#pragma omp parallel reduction(+ : nbad)
   {
     // sig_xx + sig_yy + sig_zz of each element with fibre nodes, once (sigma_m, Eq. 25): the
     // gather reads 8 B of an array that stays in L2, not a line of the stresses per node. (The
@@ -430,12 +442,11 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
         es[el_[q]] = s6[0] + s6[1] + s6[2];
       }
     }
-    // This thread's fibres as schedule(static) deals them (static_share): the same fibres, so the same partial
-    // work sums, in the same order (fibre by fibre: its bonds, then its rods), as the one-loop form.
+    // This thread's fibres: whole blocks, as schedule(static) deals them (fibre_share).
     const std::int64_t nt = omp_get_num_threads(), t = omp_get_thread_num();
     const bool react_here = nt == react_nt_;
     if (t == 0) direct = react_here;
-    const auto [flo, fhi] = static_share(nfib, nt, t);
+    const auto [flo, fhi] = fibre_share(nt, t);
     const std::size_t kend = static_cast<std::size_t>(fhi) * npf;
     const std::size_t bn = static_cast<std::size_t>(block_fibres_) * npf;  // nodes per block
     // Per block: bond work, due (3 planes of nk), sigma sum per node; per node pair: rod work,
@@ -492,7 +503,7 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
       narrow_flags(np, broken, pair_broken_.data() + k0);  // pair nk - 1: a fibre's last node
       // A skipped node's bond work is 0 (bonds_block), and work - (+0) is work, bit for bit: the
       // sum is the one that left such nodes out.
-      work = subtract_fibre_work(work, wb, wr, static_cast<int>(fe - fb), npf);
+      bwk[fb / block_fibres_] = subtract_fibre_work(0.0, wb, wr, static_cast<int>(fe - fb), npf);
       if (any_skip)
         for (int p = 0; p < nk; ++p) {
           const std::size_t k = k0 + p;
@@ -505,6 +516,7 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
         }
     }
   }
+  for (std::size_t b = 0; b < block_work_.size(); ++b) work += bwk[b];
   if (nbad > 0) {
     const double* uu = u_.data();
     std::int64_t bad = static_cast<std::int64_t>(nf_) - 1;

@@ -11,6 +11,7 @@
 // on the block nodes do their share of it, so kinetic + this work balances the total energy.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fiber/coupling.hpp"
@@ -135,6 +136,9 @@ class FiberCoupling {
   // and scratch_flags_stride_ int64 (flags: skipped, pulled out, broken; the kernels take no
   // bytes).
   int block_fibres_ = 0;
+  std::vector<double> block_work_;  // per block of block_fibres_ fibres: its work this step (forces())
+  /// Thread t's fibres [first, second) of nt threads: whole blocks of block_fibres_.
+  std::pair<std::int64_t, std::int64_t> fibre_share(std::int64_t nt, std::int64_t t) const;
   std::vector<std::int64_t> node_pos_;
   std::vector<double> rod_rest_;
   double rod_ea_ = 0, rod_break_ = 0;

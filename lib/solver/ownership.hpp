@@ -10,8 +10,8 @@
 // than on 1 (bench/changes.md, session 15).
 //
 // Only the place of each item's computation changes with the ownership, never its operations: a
-// force, a node's sum, an update is the same for any thread count. The per-thread partial work
-// sums (the energy budget's terms) follow the ranges, deterministically for a thread count.
+// force, a node's sum, an update is the same for any thread count. So are the energy budget's
+// work terms: summed per block (the unit of the ranges), then over the blocks in their order.
 #pragma once
 
 #include <algorithm>

@@ -588,6 +588,7 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
   {
     const std::size_t nblk = (nvs + kSpringBlock - 1) / kSpringBlock;
     spring_vec_ok_.assign(nblk, 1);
+    spring_block_w_.assign(2 * nblk, 0.0);
     for (std::size_t s = 0; s < nvs; ++s)
       for (int q = 0; q < 8; ++q)
         if (static_cast<std::size_t>(vs_gather_[8 * s + q]) + 3 >= 3 * nn) spring_vec_ok_[s / kSpringBlock] = 0;
@@ -806,6 +807,11 @@ const Ownership& Solver::ownership() {
     std::vector<std::int32_t> face_elem(m_.num_sym());
     for (std::size_t sf = 0; sf < face_elem.size(); ++sf) face_elem[sf] = m_.sym_nodes[3 * sf] / 4;
     own_sym_ = items_of_elements(own_, nce, kElemBlock, face_elem.data(), static_cast<std::int64_t>(face_elem.size()));
+    // Each thread's faces by element block, in the faces' order within a block (stable): a block's
+    // faces are then one run, whose work symmetry_forces sums in the same order for any thread count.
+    for (int t = 0; t < nt; ++t)
+      std::stable_sort(own_sym_.list.begin() + own_sym_.start[t], own_sym_.list.begin() + own_sym_.start[t + 1],
+                       [&](std::int32_t a, std::int32_t b) { return face_elem[a] / kElemBlock < face_elem[b] / kElemBlock; });
   }
   return own_;
 }
@@ -851,12 +857,14 @@ void Solver::element_forces() {
   double* f = f_.data();
   double w_elem = 0, w_damp = 0;
   std::int64_t bad = -1;
+  elem_block_w_.resize(2 * static_cast<std::size_t>((nce + kElemBlock - 1) / kElemBlock));
+  double* bw = elem_block_w_.data();
   bool newly_eroded = false;
   const bool plastic = p_.plastic;
   const ElasticConsts ec{K_c_, G_c_}, ep{K_p_, G_p_};
   std::int64_t n_scalar = 0;
   const Ownership& own = ownership();
-#pragma omp parallel num_threads(own.nt) reduction(+ : w_elem, w_damp, n_scalar) reduction(max : bad) reduction(|| : newly_eroded)
+#pragma omp parallel num_threads(own.nt) reduction(+ : n_scalar) reduction(max : bad) reduction(|| : newly_eroded)
   {
     std::uint8_t slow[kElemBlock];
     // This thread's element blocks (solver/ownership.hpp: the same elements every phase and step).
@@ -870,8 +878,9 @@ void Solver::element_forces() {
         elements_elastic(e0, e1, x0, u, v, elem_dm0inv_.data(), elem_erosion_pre_.data(), elem_v0_.data(),
                          s_.alive.data(), dt,
                          beta, erode, s_.sig.data(), plastic ? &mc_ : nullptr, s_.mc.data(), ec, f, slow, w);
-      w_elem += w[0];
-      w_damp += w[1];
+      // The block's work (its own sums: the same for any thread count, see below).
+      bw[2 * b] = w[0];
+      bw[2 * b + 1] = w[1];
       // The rest one by one: dead, eroding, inverted or possibly yielding elements (most blocks
       // have none: their flags are tested 8 at a time, where one at a time was 9.7 instructions
       // per element-step on plain-1080, counts.sh).
@@ -895,10 +904,16 @@ void Solver::element_forces() {
         } else if (r.status == ElementResult::kInverted) {
           bad = std::max(bad, e);
         }
-        w_elem += r.work;
-        w_damp += r.damping_work;
+        bw[2 * b] += r.work;
+        bw[2 * b + 1] += r.damping_work;
       }
     }
+  }
+  // The work terms as the sum of the blocks' sums in the blocks' order: the same bits for any
+  // thread count (a sum per thread would group the blocks by thread).
+  for (std::size_t b = 0; 2 * b < elem_block_w_.size(); ++b) {
+    w_elem += bw[2 * b];
+    w_damp += bw[2 * b + 1];
   }
   if (bad >= 0)
     throw UnstableError("element " + std::to_string(bad) + " inverted" + at(s_) +
@@ -985,8 +1000,9 @@ void Solver::spring_forces() {
   const std::int64_t npr = 3 * nvs;  // the planes' length
   double w_spring = 0, w_damp = 0;
   std::int64_t n_scalar = 0;
+  double* bw = spring_block_w_.data();
   const Ownership& own = ownership();
-#pragma omp parallel num_threads(own.nt) reduction(+ : w_spring, w_damp, n_scalar)
+#pragma omp parallel num_threads(own.nt) reduction(+ : n_scalar)
   {
     // Per-block buffers of the pairs' normals, relative increments, constants and forces.
     double nrm[9 * kSpringBlock], dub[9 * kSpringBlock], brk[3 * kSpringBlock], slow[3 * kSpringBlock];
@@ -1013,8 +1029,6 @@ void Solver::spring_forces() {
         nslow = springs_intact(np, nrm, dub, pc + p0, npr, brk, tan_phi, a_damp, breakable, lost_close, sfn + p0, sfs + p0,
                        sfs + npr + p0, sfs + 2 * npr + p0, sdn + p0, sds + p0, sds + npr + p0,
                        sds + 2 * npr + p0, slow, pf + 3 * p0, w, any_paired_broken, any_broken);
-      w_spring += w[0];
-      w_damp += w[1];
       // The rest (broken, breaking or slipping pairs) through the full kernel; most blocks have
       // none (away from the impact), and skip the scan.
       for (int q = 0; q < (nslow > 0 ? np : 0); ++q) {
@@ -1040,10 +1054,17 @@ void Solver::spring_forces() {
           sds[i * npr + p] = dsq[i];
           pf[3 * p + i] = fq[i];
         }
-        w_spring += sw.work;
-        w_damp += sw.damping_work;
+        w[0] += sw.work;
+        w[1] += sw.damping_work;
       }
+      bw[2 * b] = w[0];
+      bw[2 * b + 1] = w[1];
     }
+  }
+  // The blocks' sums in the blocks' order (the same for any thread count).
+  for (std::size_t b = 0; 2 * b < spring_block_w_.size(); ++b) {
+    w_spring += bw[2 * b];
+    w_damp += bw[2 * b + 1];
   }
   work_local_[kWorkSpring] += w_spring;
   work_local_[kWorkDamp] += w_damp;
@@ -1076,14 +1097,32 @@ void Solver::symmetry_forces() {
   double* sfn = s_.sym_fn.data();
   std::uint8_t* sbr = s_.sym_broken.data();
   double w_spring = 0, w_damp = 0;
-  // Each thread the faces of its elements, in the faces' order (their pairs' nodes are its own; a
-  // degree of freedom belongs to one pair only: a block has one face on a plane).
+  // The work per element block of the faces' element, in the faces' order (summed below in the
+  // blocks' order: the same for any thread count). A pair's degree of freedom 3 (4 e + i) + axis
+  // gives its element e as dof / 12.
+  sym_block_w_.assign(2 * ((m_.num_concrete_elems + kElemBlock - 1) / kElemBlock), 0.0);
+  double* bw = sym_block_w_.data();
+  // Each thread the faces of its elements, by element block and in the faces' order within one
+  // (Solver::ownership; their pairs' nodes are its own; a degree of freedom belongs to one pair
+  // only: a block has one face on a plane).
   const Ownership& own = ownership();
   const std::int32_t* faces = own_sym_.list.data();
-#pragma omp parallel num_threads(own.nt) reduction(+ : w_spring, w_damp)
+#pragma omp parallel num_threads(own.nt)
   for (int t = omp_get_thread_num(); t < own.nt; t += omp_get_num_threads()) {
     const std::int64_t ib = own_sym_.start[t + 1];
+    // The current block's work (a run of the list), stored when the run ends.
+    std::int64_t cb = -1;
+    double ws = 0, wd = 0;
     for (std::int64_t i = own_sym_.start[t]; i < ib; ++i) {
+      const std::int64_t fb = dof[3 * static_cast<std::size_t>(faces[i])] / (12 * kElemBlock);
+      if (fb != cb) {
+        if (cb >= 0) {
+          bw[2 * cb] = ws;
+          bw[2 * cb + 1] = wd;
+        }
+        cb = fb;
+        ws = wd = 0;
+      }
       for (int k = 0; k < 3; ++k) {
         const std::size_t p = 3 * static_cast<std::size_t>(faces[i]) + k;
         if (i + static_cast<std::int64_t>(kSymAhead / 3) < ib) {
@@ -1120,10 +1159,18 @@ void Solver::symmetry_forces() {
         // Compression pushes the node off the plane, into the quarter.
         f[o] += fn + fd;
         // This quarter's share of the pair's work (the mirror does the other half).
-        w_spring -= 0.5 * fn * dopen;
-        w_damp -= 0.5 * fd * dopen;
+        ws -= 0.5 * fn * dopen;
+        wd -= 0.5 * fd * dopen;
       }
     }
+    if (cb >= 0) {
+      bw[2 * cb] = ws;
+      bw[2 * cb + 1] = wd;
+    }
+  }
+  for (std::size_t b = 0; 2 * b < sym_block_w_.size(); ++b) {
+    w_spring += bw[2 * b];
+    w_damp += bw[2 * b + 1];
   }
   work_local_[kWorkSpring] += w_spring;
   work_local_[kWorkDamp] += w_damp;

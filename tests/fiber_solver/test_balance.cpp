@@ -110,13 +110,14 @@ TEST(FiberSolver, ReinforcedImpactIsTheSameForAnyThreadCount) {
   // fibre nodes' order: in the fibres' block loop where one thread holds all of an element's
   // fibre nodes, else gathered after it (FiberCoupling::forces). Both give the same sums, so the
   // state after an impact is the same, bit for bit, on 1, 2 and 3 threads, and the 2- and
-  // 3-thread runs take both ways.
+  // 3-thread runs take both ways. The energy budget's work terms are each block's sums (of
+  // elements, spring blocks, fibre blocks) added in the blocks' order: the same bits too.
   test::ScratchDir dir("fibsolve-threads");
   const Model m = reinforced_impact(dir, 50);
   RunParams p;
   p.stop_at_rest = false;
   const int threads0 = omp_get_max_threads();
-  std::vector<std::vector<double>> u, v, uf;
+  std::vector<std::vector<double>> u, v, uf, work;
   for (int nt = 1; nt <= 3; ++nt) {
     omp_set_num_threads(nt);
     Solver s(m, p);
@@ -127,11 +128,14 @@ TEST(FiberSolver, ReinforcedImpactIsTheSameForAnyThreadCount) {
     u.push_back(s.state().u);
     v.push_back(s.state().v);
     uf.push_back(s.fibers().displacement());
+    work.push_back(s.state().work);
+    EXPECT_NE(s.state().work[Solver::kWorkFiber], 0.0) << "the fibres must do work";
   }
   omp_set_num_threads(threads0);
   for (int k = 1; k < 3; ++k) {
     EXPECT_TRUE(u[k] == u[0]) << k + 1 << " threads: block displacements differ from 1 thread";
     EXPECT_TRUE(v[k] == v[0]) << k + 1 << " threads: block velocities differ from 1 thread";
     EXPECT_TRUE(uf[k] == uf[0]) << k + 1 << " threads: fibre displacements differ from 1 thread";
+    EXPECT_TRUE(work[k] == work[0]) << k + 1 << " threads: work terms differ from 1 thread";
   }
 }

@@ -98,7 +98,7 @@ TEST(Ownership, PlasticBreakingImpactIsTheSameForAnyThreadCount) {
   const int threads0 = omp_get_max_threads();
   std::vector<std::vector<double>> u, v, sig;
   std::vector<std::vector<std::uint8_t>> broken;
-  std::vector<std::vector<double>> sym;
+  std::vector<std::vector<double>> sym, work;
   for (int nt = 1; nt <= 4; ++nt) {
     omp_set_num_threads(nt);
     Solver s(m, p);
@@ -109,6 +109,7 @@ TEST(Ownership, PlasticBreakingImpactIsTheSameForAnyThreadCount) {
     sig.push_back(s.state().sig);
     broken.push_back(s.state().sp_broken);
     sym.push_back(s.state().sym_fn);
+    work.push_back(s.state().work);
   }
   omp_set_num_threads(threads0);
   for (int k = 1; k < 4; ++k) {
@@ -117,5 +118,7 @@ TEST(Ownership, PlasticBreakingImpactIsTheSameForAnyThreadCount) {
     EXPECT_TRUE(sig[k] == sig[0]) << k + 1 << " threads: stresses differ from 1 thread";
     EXPECT_TRUE(broken[k] == broken[0]) << k + 1 << " threads: broken springs differ from 1 thread";
     EXPECT_TRUE(sym[k] == sym[0]) << k + 1 << " threads: symmetry forces differ from 1 thread";
+    // The energy budget's terms too: each block's work summed in the blocks' order, not per thread.
+    EXPECT_TRUE(work[k] == work[0]) << k + 1 << " threads: work terms differ from 1 thread";
   }
 }
