@@ -3,3 +3,10 @@ add_executable(cdem-bench cdem-bench.cpp)
 target_link_libraries(cdem-bench PRIVATE cdem)
 target_compile_options(cdem-bench PRIVATE -Wall -Wextra)
 set_target_properties(cdem-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# cdem-machine: the host's cache-line round trip between cores and memory bandwidth (bench/run.sh
+# writes them into results/bench.md's machine line).
+find_package(Threads REQUIRED)
+add_executable(cdem-machine cdem-machine.cpp)
+target_link_libraries(cdem-machine PRIVATE cdem Threads::Threads)
+target_compile_options(cdem-machine PRIVATE -Wall -Wextra)
+set_target_properties(cdem-machine PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

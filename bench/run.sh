@@ -21,6 +21,10 @@ mkdir -p "$OUT" results
 
 cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DCDEM_BUILD_BENCH=ON >/dev/null
 cmake --build "$BUILD" -j2 --target cdem-mesh cdem-build cdem-fibers cdem-bench >/dev/null
+# The cores' cache-line round trip and the memory bandwidth (bench/cdem-machine.cpp): what the
+# 2-thread figures ran on.
+MACHINE=$("$BIN/cdem-machine" --repeat 5)
+mfield() { echo "$MACHINE" | sed -n "s/^$1=//p" | head -1; }
 
 # model NAME CASE [extra cdem-mesh options]: mesh (+ fibres) and model under $OUT/NAME.
 model() {
@@ -101,6 +105,11 @@ done
   echo "counts (instructions, cache misses, mispredicted branches by function): \`bash bench/counts.sh BENCH\`."
   echo "Machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores available,"
   echo "$(free -g | awk '/Mem:/{print $2}') GB RAM; $(c++ --version | head -1); $(date -u +%Y-%m-%d)."
+  echo "The cores (cdem-machine, before the runs): a cache line's round trip between CPU 0 and CPU 1"
+  echo "$(mfield round_trip_ns_cpu0_cpu1) ns; memory triad $(mfield triad_gbs_threads_1) GB/s on 1 thread, $(mfield triad_gbs_threads_2) GB/s on 2."
+  echo "(Session 15's host: 564 ns, 35 and 60 GB/s: two cores with caches and memory paths of their own."
+  echo "A round trip under about 150 ns means the two vCPUs share a cache, and with no more bandwidth on 2"
+  echo "threads than on 1 they share the way to memory: 2 threads then cannot run the step much faster than 1.)"
   echo "Each figure is the fastest of $REPEAT runs (the machine may be shared: the fastest run"
   echo "is the least disturbed one), timed in $REPEAT rounds of every model on 1 and then 2 threads, so"
   echo "that the speed-ups and the ratios between models compare the same stretch of the host's minutes."
