@@ -2,11 +2,11 @@
 // says what its 2-thread figures ran on: the round trip of a cache line between CPU 0 and each
 // other CPU, and the memory bandwidth of a triad (a = b + s c) on 1 thread and on all of them.
 //
-// Why: a virtual machine's "2 cores" are not always the same hardware. On session 15's host a
-// cache line took 564 ns to go from one core to the other and back (cores on different dies, no
-// shared cache; triad 35 GB/s on one thread, 60 on both), and 2 threads ran plain-1080 1.6-2.1x
-// faster than 1; later, on the same VM, 69-84 ns and 36 / 31 GB/s (the two vCPUs sharing a cache and
-// the way to memory), and 2 threads ran it 1.24x faster. The step's code was the same.
+// Why: a virtual machine's "2 cores" are not always the same hardware. In session 15 a cache line
+// took 564 ns to go from one core to the other and back (no shared cache) and the triad ran at
+// 35 GB/s on one thread, 60 on both; in session 16, on the same VM type, 67-84 ns and 37 / 34 GB/s
+// (the 2 threads share the way to memory). The threads' ownership of the data (docs/model.md) was
+// made for the first; the large meshes' 2-thread runs lean on the second.
 #include <omp.h>
 #include <pthread.h>
 #include <sched.h>
