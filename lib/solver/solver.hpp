@@ -156,9 +156,9 @@ class Solver {
   std::vector<std::int32_t> elem_vs_start_, elem_vs_;  ///< element -> virtual surfaces / symmetry faces
   std::vector<std::uint8_t> eroded_done_;
   std::vector<double> work_local_;    ///< this step's work terms (added to SolverState::work)
-  /// The work terms of each element block (its elements', then its symmetry faces') and of
-  /// each spring block, 2 each (work, damping work), summed in the blocks' order after each phase:
-  /// the energy budget is then the same, bit for bit, for any thread count.
+  /// Work terms, 2 each (work, damping work): of each element block's elements, of each element
+  /// block's symmetry faces, of each spring block. Each phase sums them in the blocks' order: the
+  /// energy budget is then the same, bit for bit, for any thread count.
   std::vector<double> elem_block_w_, sym_block_w_, spring_block_w_;
   std::array<std::int64_t, 2> scalar_counts_{};  ///< scalar_counts()
   std::vector<double> x_;             ///< 3 per node: current positions
