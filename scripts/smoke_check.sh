@@ -106,6 +106,16 @@ for e in "${ensembles[@]}"; do
   png "$d/fig16.png" && png "$d/fig17.png" && ok "$e: figures are PNGs" || bad "$e: figures"
 done
 
+# scripts/rounding_table.sh (make rounding's table) on the single cases' runs: a row each, a mean.
+dirs=()
+for c in "${singles[@]}"; do dirs+=("$out/$c"); done
+if [ ${#dirs[@]} -gt 0 ]; then
+  table=$(bash scripts/rounding_table.sh "${dirs[@]}" 2> /dev/null)
+  nrows=$(printf '%s\n' "$table" | grep -c "^| $out/")
+  [ "$nrows" -eq ${#dirs[@]} ] && printf '%s\n' "$table" | grep -q "mean [0-9.]* mm" &&
+    ok "rounding table: $nrows runs and their mean depth" || bad "rounding table: $nrows rows of ${#dirs[@]}"
+fi
+
 # The report: every section, the figures it links, and ours filled in the depth rows.
 if [ -s "$report" ]; then
   for h in "Penetration depth" "Main-crack surface area" "Table 4" "R = 0.9" "impacted face" \
