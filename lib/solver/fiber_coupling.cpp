@@ -354,6 +354,7 @@ void FiberCoupling::setup(const Model& m, double beta) {
   // Blocks of whole fibres, a whole number of vectors of nodes; node_pos_[p]: the place in its
   // fibre of a block's node p.
   block_fibres_ = std::max(8, (kBlockNodes / npf_) & ~7);
+  block_work_.assign((nfib_ + block_fibres_ - 1) / block_fibres_, 0.0);  // each written every step
   const std::size_t bn = static_cast<std::size_t>(block_fibres_) * npf_;
   node_pos_.resize(bn);
   for (std::size_t p = 0; p < bn; ++p) node_pos_[p] = static_cast<std::int64_t>(p % npf_);
@@ -402,7 +403,6 @@ void FiberCoupling::drive(std::size_t k, const double vel[3]) {
 double FiberCoupling::forces(const double* u, const double* v, const double* sig, const std::uint8_t* alive,
                              double dt, double* f) {
   (void)u;  // the block nodes enter through their increments v dt only
-  const std::int64_t nfib = static_cast<std::int64_t>(nfib_);
   const int npf = npf_, nseg = npf_ - 1;
   const double bd = dt > 0 ? beta_ / dt : 0.0;  // viscous force beta K (increment / dt)
   const double* x0 = fm_->x0.data();     // 3 planes of nf (FiberModel)
@@ -424,7 +424,6 @@ double FiberCoupling::forces(const double* u, const double* v, const double* sig
   if (static_cast<int>(nthr) != react_nt_) deal_reactions(static_cast<int>(nthr));
   // Each block's work (its fibres' bonds, then rods, fibre by fibre), summed in the blocks' order
   // after the loop: the same bits for any thread count.
-  block_work_.resize(static_cast<std::size_t>((nfib + block_fibres_ - 1) / block_fibres_));
   double* bwk = block_work_.data();
   // The team is as large as the reactions were dealt for (else every element is gathered).
   int direct = 1;

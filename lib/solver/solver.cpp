@@ -588,7 +588,12 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
   {
     const std::size_t nblk = (nvs + kSpringBlock - 1) / kSpringBlock;
     spring_vec_ok_.assign(nblk, 1);
+    // The blocks' work sums (2 each): every spring block and element block writes its own each
+    // step; an element block without symmetry faces keeps its zeros.
     spring_block_w_.assign(2 * nblk, 0.0);
+    const std::size_t neb = (nce + kElemBlock - 1) / kElemBlock;
+    elem_block_w_.assign(2 * neb, 0.0);
+    sym_block_w_.assign(2 * neb, 0.0);
     for (std::size_t s = 0; s < nvs; ++s)
       for (int q = 0; q < 8; ++q)
         if (static_cast<std::size_t>(vs_gather_[8 * s + q]) + 3 >= 3 * nn) spring_vec_ok_[s / kSpringBlock] = 0;
@@ -796,6 +801,16 @@ double Solver::estimate_dt() {
   return best;
 }
 
+namespace {
+/// w += the blocks' work sums, wd += their damping work, in the blocks' order (bw: 2 per block).
+void add_block_sums(const std::vector<double>& bw, double& w, double& wd) {
+  for (std::size_t b = 0; 2 * b < bw.size(); ++b) {
+    w += bw[2 * b];
+    wd += bw[2 * b + 1];
+  }
+}
+}  // namespace
+
 const Ownership& Solver::ownership() {
   const int nt = std::max(1, omp_get_max_threads());
   if (own_.nt != nt) {
@@ -857,7 +872,6 @@ void Solver::element_forces() {
   double* f = f_.data();
   double w_elem = 0, w_damp = 0;
   std::int64_t bad = -1;
-  elem_block_w_.resize(2 * static_cast<std::size_t>((nce + kElemBlock - 1) / kElemBlock));
   double* bw = elem_block_w_.data();
   bool newly_eroded = false;
   const bool plastic = p_.plastic;
@@ -911,10 +925,7 @@ void Solver::element_forces() {
   }
   // The work terms as the sum of the blocks' sums in the blocks' order: the same bits for any
   // thread count (a sum per thread would group the blocks by thread).
-  for (std::size_t b = 0; 2 * b < elem_block_w_.size(); ++b) {
-    w_elem += bw[2 * b];
-    w_damp += bw[2 * b + 1];
-  }
+  add_block_sums(elem_block_w_, w_elem, w_damp);
   if (bad >= 0)
     throw UnstableError("element " + std::to_string(bad) + " inverted" + at(s_) +
                         " (erosion is off or the step is too large)");
@@ -1062,10 +1073,7 @@ void Solver::spring_forces() {
     }
   }
   // The blocks' sums in the blocks' order (the same for any thread count).
-  for (std::size_t b = 0; 2 * b < spring_block_w_.size(); ++b) {
-    w_spring += bw[2 * b];
-    w_damp += bw[2 * b + 1];
-  }
+  add_block_sums(spring_block_w_, w_spring, w_damp);
   work_local_[kWorkSpring] += w_spring;
   work_local_[kWorkDamp] += w_damp;
   scalar_counts_[1] += n_scalar;
@@ -1100,7 +1108,6 @@ void Solver::symmetry_forces() {
   // The work per element block of the faces' element, in the faces' order (summed below in the
   // blocks' order: the same for any thread count). A pair's degree of freedom 3 (4 e + i) + axis
   // gives its element e as dof / 12.
-  sym_block_w_.assign(2 * ((m_.num_concrete_elems + kElemBlock - 1) / kElemBlock), 0.0);
   double* bw = sym_block_w_.data();
   // Each thread the faces of its elements, by element block and in the faces' order within one
   // (Solver::ownership; their pairs' nodes are its own; a degree of freedom belongs to one pair
@@ -1168,10 +1175,7 @@ void Solver::symmetry_forces() {
       bw[2 * cb + 1] = wd;
     }
   }
-  for (std::size_t b = 0; 2 * b < sym_block_w_.size(); ++b) {
-    w_spring += bw[2 * b];
-    w_damp += bw[2 * b + 1];
-  }
+  add_block_sums(sym_block_w_, w_spring, w_damp);
   work_local_[kWorkSpring] += w_spring;
   work_local_[kWorkDamp] += w_damp;
 }
