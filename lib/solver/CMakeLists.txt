@@ -6,7 +6,7 @@ target_sources(cdem PRIVATE solver.cpp run.cpp options.cpp fiber_coupling.cpp sp
 # solver.cpp: sqrt without errno (errno is never read), so that the spring kernel's closed-crack
 # branch (springs_intact) stays a vector loop: with errno, GCC guards each sqrt with a branch.
 # -Wno-psabi: the element pass's 4-double helpers return vectors; they are inlined into its clones.
-# -ffp-contract=off: the element pass's AVX-512 clone has FMA (part of AVX512F) and must not fuse
+# -ffp-contract=off: the element pass's and the spring kernel's AVX-512 clones have FMA (part of AVX512F) and must not fuse
 # a * b + c (the avx2 and default clones have none: the option changes nothing in them).
 set_source_files_properties(solver.cpp TARGET_DIRECTORY cdem PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-Wno-psabi;-ffp-contract=off")
 include(CheckCXXCompilerFlag)

@@ -145,8 +145,12 @@ std::int64_t springs_lanes(
 /// an intact pair that neither breaks nor slips this step, a broken pair that is open (or
 /// separated for good) and so carries nothing, and a closed crack in contact, sticking or
 /// slipping. Straight-line code the compiler vectorises
-/// across pairs (an AVX2 clone where the CPU has it; no FMA, so every lane does the scalar
-/// kernel's operations in its order and the results are bit-identical to it). Any other pair
+/// across pairs (an AVX-512 clone, 8 lanes, or an AVX2 one, 4, where the CPU has it; no FMA:
+/// solver.cpp is built with -ffp-contract=off, so every lane does the scalar kernel's operations
+/// in its order and the results are bit-identical to it). The AVX-512 clone pays where the
+/// blocks have closed cracks (a square root and a division per lane): from step 150 000 of
+/// plain-1080, 72 % of the pairs broken, 0.95 of the AVX2 clone's step time on 1 thread and 0.96 on 2
+/// (bench/changes.md, session 17); at the intact start it was no faster (session 15). Any other pair
 /// (an intact one breaking or slipping) is flagged in slow[] (1.0) with its state
 /// left untouched, for semi_spring_step itself; an open pair that must now be separated for
 /// good is flagged 2.0 (the caller sets its broken flag); returns how many are flagged (the caller
@@ -164,7 +168,7 @@ std::int64_t springs_lanes(
 /// counts.sh). Every array is doubles
 /// read with unit stride and every select is a blend (core/blend.hpp): the loop vectorises 4 wide
 /// with AVX2 (a byte array in it would make GCC take 32 pairs at once and spill).
-__attribute__((target_clones("avx2", "default"))) std::int64_t springs_intact(
+__attribute__((target_clones("avx512f", "avx2", "default"))) std::int64_t springs_intact(
     int np, const double* __restrict nrm, const double* __restrict du, const double* __restrict kc,
     std::int64_t kcs, const double* __restrict brk, double tan_phi, double a_damp, bool breakable, double lost,
     double* __restrict fn_, double* __restrict fsx,
