@@ -2,7 +2,8 @@
 // phase (element stresses, semi-springs, fibres, contact, integration, output), at the thread
 // counts asked for; and the memory per element of the model and of the solver.
 //
-// Each measurement builds a fresh Solver, runs --warmup steps untimed, then times --steps steps;
+// Each measurement builds a fresh Solver (from the model's initial state, or from a cdem-run
+// checkpoint with --state), runs --warmup steps untimed, then times --steps steps;
 // of --repeat such runs per thread count the fastest (the machine may be shared: the best run is
 // the one least disturbed) is reported, the thread counts taking turns round by round. "output" is what cdem-run's loop adds per step: a history row every
 // history-every steps and a displacement frame every frame-interval (the same calls as run.cpp's
@@ -22,6 +23,7 @@
 #include "io/schema.hpp"
 #include "model/model_io.hpp"
 #include "solver/options.hpp"
+#include "solver/run.hpp"
 #include "solver/solver.hpp"
 
 namespace {
@@ -59,8 +61,9 @@ struct Timing {
 };
 
 // One timed run: phase seconds per step over `steps` steps after `warmup` steps.
-Timing time_run(const cdem::Model& m, const cdem::RunParams& p, int warmup, int steps) {
+Timing time_run(const cdem::Model& m, const cdem::RunParams& p, const std::string& state, int warmup, int steps) {
   cdem::Solver s(m, p);
+  if (!state.empty()) cdem::load_checkpoint(state, s);
   std::vector<double> history;
   std::vector<std::vector<double>> frames;
   double next_frame = p.frame_interval;
@@ -107,7 +110,7 @@ int main(int argc, char** argv) {
       "cdem-bench model.h5 --config cases/plain-1080/case.ini --threads-list 1,2 --steps 1000 --label plain-1080"};
   CLI::App app;
   cdem::setup_app(app, info);
-  std::string model_path, label = "model", threads_list = "1";
+  std::string model_path, label = "model", threads_list = "1", state;
   int steps = 500, warmup = 50, repeat = 3;
   cdem::RunParams p;
   app.add_option("model", model_path, "Model file (cdem-build)")->required();
@@ -116,6 +119,10 @@ int main(int argc, char** argv) {
   app.add_option("--warmup", warmup, "Untimed steps before the timed ones")->capture_default_str()->check(CLI::NonNegativeNumber);
   app.add_option("--repeat", repeat, "Runs per thread count (the fastest is reported)")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--label", label, "Name of the model in the output")->capture_default_str();
+  app.add_option("--state", state,
+                 "Start every run from this cdem-run checkpoint (OUTPUT.ckpt.h5: --checkpoint-every) instead of "
+                 "the model's initial state")
+      ->check(CLI::ExistingFile);
   cdem::add_run_options(app, p);
   return cdem::run_tool(app, info, argc, argv, [&] {
     p.quiet = true;
@@ -142,6 +149,12 @@ int main(int argc, char** argv) {
                 m.num_concrete_elems);
     std::printf("memory_bytes_per_element model=%.0f solver=%.0f total=%.0f\n", heap_model / ne,
                 heap_solver / ne, (heap_model + heap_solver) / ne);
+    if (!state.empty()) {  // the checkpoint's step, and a check that it is one of this model (fail fast)
+      cdem::Solver s(m, p);
+      cdem::load_checkpoint(state, s);
+      std::printf("start_step=%lld broken_pairs=%lld\n", static_cast<long long>(s.state().step),
+                  static_cast<long long>(s.broken_springs()));
+    }
     // The rounds interleave the thread counts (1, 2, 1, 2, ...): the host's speed drifts over
     // minutes, and a speed-up from runs minutes apart would measure the drift.
     std::vector<Timing> best(threads.size());
@@ -149,7 +162,7 @@ int main(int argc, char** argv) {
     for (int r = 0; r < repeat; ++r)
       for (std::size_t i = 0; i < threads.size(); ++i) {
         omp_set_num_threads(threads[i]);
-        Timing t = time_run(m, p, warmup, steps);
+        Timing t = time_run(m, p, state, warmup, steps);
         if (t.total < best[i].total) best[i] = t;
       }
     const double es = ne * steps;

@@ -20,7 +20,7 @@ BIN=$BUILD/bin
 mkdir -p "$OUT" results
 
 cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DCDEM_BUILD_BENCH=ON >/dev/null
-cmake --build "$BUILD" -j2 --target cdem-mesh cdem-build cdem-fibers cdem-bench >/dev/null
+cmake --build "$BUILD" -j2 --target cdem-mesh cdem-build cdem-fibers cdem-run cdem-bench >/dev/null
 # The cores' cache-line round trip and the memory bandwidth (bench/cdem-machine.cpp): what the
 # 2-thread figures ran on.
 MACHINE=$("$BIN/cdem-machine" --repeat 5)
@@ -48,8 +48,21 @@ field() { grep -E "${3:-.}" "$1" | head -1 | tr ' ' '\n' | sed -n "s/^$2=//p"; }
 model plain-1080 plain-1080
 model frc3-1080 frc3-1080
 model frc2-970 frc2-970
-# What is timed: "NAME CASE STEPS WARMUP" per model.
-RUNS=("plain-1080 plain-1080 $STEPS 100" "frc3-1080 frc3-1080 $STEPS 100" "frc2-970 frc2-970 $STEPS_FRC2 10")
+# plain-1080 as the run has it later: from its state at step 50 000 (a cdem-run checkpoint, made
+# once like the models; 67 % of the pairs broken, closed cracks in nearly every spring block),
+# which costs more per step than the intact start. Most of the run's steps are in such states.
+LATE=plain-1080-s50k
+mkdir -p "$OUT/$LATE"
+ln -sf ../plain-1080/model.h5 "$OUT/$LATE/model.h5"
+if [ ! -f "$OUT/$LATE/state.h5" ]; then
+  "$BIN/cdem-run" "$OUT/plain-1080/model.h5" --config cases/plain-1080/case.ini --threads 2 --max-steps 50000 \
+    --checkpoint-every 50000 -q -o "$OUT/$LATE/run.h5" >"$OUT/$LATE/run.txt"
+  mv "$OUT/$LATE/run.h5.ckpt.h5" "$OUT/$LATE/state.h5"
+  rm -f "$OUT/$LATE/run.h5"
+fi
+# What is timed: "NAME CASE STEPS WARMUP" per model (a model's state.h5: the step starts there).
+RUNS=("plain-1080 plain-1080 $STEPS 100" "$LATE plain-1080 $STEPS 100" "frc3-1080 frc3-1080 $STEPS 100"
+      "frc2-970 frc2-970 $STEPS_FRC2 10")
 
 # Sweep: the plain-1080 geometry with every element size scaled by s (tets ~ 1 / s^3). Each
 # mesh is timed over steps of about the same total work (~16 M element-steps, at least 20).
@@ -79,7 +92,8 @@ done
 for r in $(seq "$REPEAT"); do
   for run in "${RUNS[@]}"; do
     read -r name case steps warmup <<<"$run"
-    "$BIN/cdem-bench" "$OUT/$name/model.h5" --config "cases/$case/case.ini" --label "$name" \
+    st=(); [ -f "$OUT/$name/state.h5" ] && st=(--state "$OUT/$name/state.h5")
+    "$BIN/cdem-bench" "$OUT/$name/model.h5" --config "cases/$case/case.ini" --label "$name" "${st[@]}" \
       --threads-list 1,2 --steps "$steps" --warmup "$warmup" --repeat 1 | tee "$OUT/$name/round-$r.txt"
   done
 done
@@ -114,7 +128,9 @@ done
   echo "is the least disturbed one), timed in $REPEAT rounds of every model on 1 and then 2 threads, so"
   echo "that the speed-ups and the ratios between models compare the same stretch of the host's minutes."
   echo "ns per element-step: wall time of a phase / (steps x tets);"
-  echo "the step starts from the model's initial state (impact at step 0), warm-up steps untimed."
+  echo "the step starts from the model's initial state (impact at step 0), warm-up steps untimed;"
+  echo "$LATE starts from plain-1080's state at step 50 000 (cdem-bench --state; $(field "$OUT/$LATE/bench.txt" broken_pairs start_step=) of its"
+  echo "$(field "$OUT/plain-1080/bench.txt" node_pairs model=) node pairs broken), the state most of the run's steps are like."
   echo "\"output\" is the history rows and frames cdem-run's loop records (no file writes)."
   echo "\"total per target tet\": the same wall time per step of a concrete element (the rigid projectile's"
   echo "tets are never stepped)."
@@ -129,7 +145,7 @@ done
   echo
   echo "| model | tets | threads | total | elements | springs | fibres | contact | integration | output | speed-up | fibres ns/fibre node | total per target tet |"
   echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
-  for name in plain-1080 frc3-1080 frc2-970; do
+  for name in plain-1080 $LATE frc3-1080 frc2-970; do
     f=$OUT/$name/bench.txt
     ne=$(field "$f" elements model=)
     t1=$(field "$f" grind_ns threads=1)

@@ -29,6 +29,8 @@ void add_run_options(CLI::App& app, RunParams& p) {
   app.add_flag("--rigid-projectile", p.rigid_projectile, "The projectile as a rigid body (translation along z)");
   app.add_flag("!--elastic", p.plastic, "Concrete elements linear elastic (no Mohr-Coulomb)");
   app.add_flag("!--unbreakable", p.breakable, "Semi-springs never fail");
+  app.add_flag("!--equal-shares", p.balance,
+               "Equal thread shares of every phase (default: each phase's shares follow the threads' measured speed)");
   app.add_option("--history-every", p.history_every, "Steps between history rows")->capture_default_str();
   app.add_option("--frame-interval", p.frame_interval, "Time between displacement frames, s (0: only the last)")->capture_default_str();
   app.add_option("--checkpoint-every", p.checkpoint_every, "Steps between checkpoints (0: none)")->capture_default_str();

@@ -30,6 +30,14 @@ struct RunSummary {
 RunSummary run_model(const Model& model, const RunParams& params, const std::string& out_path,
                      bool resume);
 
+class Solver;
+
+/// Sets the solver's state (and its fibres') to that of a cdem-run checkpoint (OUTPUT.ckpt.h5),
+/// as a resumed run starts; InputError if the file is no checkpoint or not of this model.
+/// cdem-bench times the step from there: the run's later states (most pairs broken, closed
+/// cracks everywhere) cost more per step than the intact start.
+void load_checkpoint(const std::string& path, Solver& solver);
+
 /// The history's column names, in order (CSV header of cdem-history).
 const char* history_columns();
 

@@ -38,6 +38,12 @@ struct RunParams {
   /// Tests only: every element and node pair through element_kernel and semi_spring_step, the
   /// vectorised passes of the solver off (they must give the same bits).
   bool scalar_kernels = false;
+  /// Each phase's thread shares follow the threads' measured speed (solver/balance.hpp); false:
+  /// the equal shares of solver/ownership.hpp throughout. The results are the same bits either way.
+  bool balance = true;
+  /// Tests only: if not 0, the seed of random thread shares drawn anew every step (they must give
+  /// the same bits as any other shares).
+  std::uint64_t test_share_seed = 0;
 };
 
 }  // namespace cdem

@@ -489,6 +489,7 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void elements_elast
 }  // namespace
 
 Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(params) {
+  share_rng_.seed(p_.test_share_seed);
   const std::size_t nn = m_.num_nodes(), ne = m_.num_elems(), nvs = m_.num_vs();
   const std::size_t nce = m_.num_concrete_elems;
   for (std::size_t e = 0; e < nce; ++e)
@@ -806,6 +807,11 @@ double Solver::estimate_dt() {
 }
 
 namespace {
+/// Seconds on the steady clock (a thread's busy time in a phase, solver/balance.hpp).
+inline double wall_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 /// w += the blocks' work sums, wd += their damping work, in the blocks' order (bw: 2 per block).
 void add_block_sums(const std::vector<double>& bw, double& w, double& wd) {
   for (std::size_t b = 0; 2 * b < bw.size(); ++b) {
@@ -831,8 +837,59 @@ const Ownership& Solver::ownership() {
     for (int t = 0; t < nt; ++t)
       std::stable_sort(own_sym_.list.begin() + own_sym_.start[t], own_sym_.list.begin() + own_sym_.start[t + 1],
                        [&](std::int32_t a, std::int32_t b) { return face_elem[a] / kElemBlock < face_elem[b] / kElemBlock; });
+    // The balanced phases start from these shares: the nodes' and the degrees of freedom's in
+    // element blocks, those of the elements.
+    busy_.assign(static_cast<std::size_t>(kBalCount) * nt, BusyClock{});
+    bal_nodes_ = bal_dofs_ = own_.elem_block;
+    balance_steps_ = 0;
   }
   return own_;
+}
+
+void Solver::set_shares(const std::vector<std::int64_t>& elem_blocks, const std::vector<std::int64_t>& spring_blocks,
+                        const std::vector<std::int64_t>& node_blocks, const std::vector<std::int64_t>& dof_blocks) {
+  const int nt = own_.nt;
+  const std::int64_t nce = static_cast<std::int64_t>(m_.num_concrete_elems);
+  require(static_cast<int>(elem_blocks.size()) == nt + 1 && static_cast<int>(spring_blocks.size()) == nt + 1 &&
+              static_cast<int>(node_blocks.size()) == nt + 1 && static_cast<int>(dof_blocks.size()) == nt + 1,
+          "set_shares: bounds for another thread count");
+  require(elem_blocks.back() == own_.elem_block.back() && spring_blocks.back() == own_.spring_block.back() &&
+              node_blocks.back() == own_.elem_block.back() && dof_blocks.back() == own_.elem_block.back(),
+          "set_shares: the bounds do not cover every block");
+  own_.elem_block = elem_blocks;
+  own_.spring_block = spring_blocks;
+  bal_nodes_ = node_blocks;
+  bal_dofs_ = dof_blocks;
+  for (int t = 0; t < nt; ++t) {  // a thread's nodes: those of its blocks' elements (element e owns 4e .. 4e + 3)
+    own_.node[t] = std::min(4 * nce, 4 * kElemBlock * node_blocks[t]);
+    own_.dof[t] = std::min(12 * nce, 12 * kElemBlock * dof_blocks[t]);
+  }
+}
+
+void Solver::balance_threads() {
+  if (own_.nt < 2) return;
+  const int nt = own_.nt;
+  if (p_.test_share_seed != 0) {
+    // Tests: new random shares every step (empty ones too), which must give the same bits.
+    std::vector<std::int64_t> b[kBalCount];
+    for (int ph = 0; ph < kBalCount; ++ph) {
+      const std::int64_t n = ph == kBalSprings ? own_.spring_block.back() : own_.elem_block.back();
+      b[ph].assign(nt + 1, n);
+      b[ph][0] = 0;
+      for (int t = 1; t < nt; ++t) b[ph][t] = static_cast<std::int64_t>(share_rng_() % static_cast<std::uint64_t>(n + 1));
+      std::sort(b[ph].begin(), b[ph].end());
+    }
+    set_shares(b[kBalElements], b[kBalSprings], b[kBalNodes], b[kBalDofs]);
+    return;
+  }
+  if (!p_.balance || ++balance_steps_ < kBalanceEvery) return;
+  balance_steps_ = 0;
+  const BusyClock* busy = busy_.data();
+  set_shares(rebalance(own_.elem_block, busy + kBalElements * nt, kBalanceGain),
+             rebalance(own_.spring_block, busy + kBalSprings * nt, kBalanceGain),
+             rebalance(bal_nodes_, busy + kBalNodes * nt, kBalanceGain),
+             rebalance(bal_dofs_, busy + kBalDofs * nt, kBalanceGain));
+  std::fill(busy_.begin(), busy_.end(), BusyClock{});
 }
 
 void Solver::step() {
@@ -851,6 +908,7 @@ void Solver::step() {
   integrate();
   // (The fibre nodes advanced in fibres_.forces().)
   auto t5 = clock::now();
+  balance_threads();
   phase_s_[kPhaseElements] += std::chrono::duration<double>(t1 - t0).count();
   phase_s_[kPhaseSprings] += std::chrono::duration<double>(t2 - t1).count();
   phase_s_[kPhaseFibers] += std::chrono::duration<double>(t3 - t2).count();
@@ -885,8 +943,10 @@ void Solver::element_forces() {
 #pragma omp parallel num_threads(own.nt) reduction(+ : n_scalar) reduction(max : bad) reduction(|| : newly_eroded)
   {
     std::uint8_t slow[kElemBlock];
-    // This thread's element blocks (solver/ownership.hpp: the same elements every phase and step).
-    for (int t = omp_get_thread_num(); t < own.nt; t += omp_get_num_threads())
+    // This thread's element blocks (solver/ownership.hpp; the shares follow the threads' speed,
+    // solver/balance.hpp), its busy time measured.
+    for (int t = omp_get_thread_num(); t < own.nt; t += omp_get_num_threads()) {
+    const double c0 = wall_s();
     for (std::int64_t b = own.elem_block[t]; b < own.elem_block[t + 1]; ++b) {
       const std::int64_t e0 = b * kElemBlock, e1 = std::min(nce, e0 + kElemBlock);
       double w[2] = {0, 0};
@@ -925,6 +985,8 @@ void Solver::element_forces() {
         bw[2 * b] += r.work;
         bw[2 * b + 1] += r.damping_work;
       }
+    }
+    busy_[kBalElements * own.nt + t].s += wall_s() - c0;
     }
   }
   // The work terms as the sum of the blocks' sums in the blocks' order: the same bits for any
@@ -1022,7 +1084,8 @@ void Solver::spring_forces() {
     // Per-block buffers of the pairs' normals, relative increments, constants and forces.
     double nrm[9 * kSpringBlock], dub[9 * kSpringBlock], brk[3 * kSpringBlock], slow[3 * kSpringBlock];
     // This thread's spring blocks: the surfaces whose side a is one of its elements.
-    for (int t = omp_get_thread_num(); t < own.nt; t += omp_get_num_threads())
+    for (int t = omp_get_thread_num(); t < own.nt; t += omp_get_num_threads()) {
+    const double c0 = wall_s();
     for (std::int64_t b = own.spring_block[t]; b < own.spring_block[t + 1]; ++b) {
       const std::int64_t s0 = b * kSpringBlock, s1 = std::min<std::int64_t>(nvs, s0 + kSpringBlock);
       const int np = static_cast<int>(3 * (s1 - s0));
@@ -1075,6 +1138,8 @@ void Solver::spring_forces() {
       bw[2 * b] = w[0];
       bw[2 * b + 1] = w[1];
     }
+    busy_[kBalSprings * own.nt + t].s += wall_s() - c0;
+    }
   }
   // The blocks' sums in the blocks' order (the same for any thread count).
   add_block_sums(spring_block_w_, w_spring, w_damp);
@@ -1086,9 +1151,12 @@ void Solver::spring_forces() {
   // (solver/spring_gather.hpp).
   // Each thread its own nodes (of its elements).
 #pragma omp parallel num_threads(own.nt)
-  for (int t = omp_get_thread_num(); t < own.nt; t += omp_get_num_threads())
+  for (int t = omp_get_thread_num(); t < own.nt; t += omp_get_num_threads()) {
+    const double c0 = wall_s();
     spring_node_gather(own.node[t], own.node[t + 1], node_pairs_.data(), node_side_a_.data(), pf, f_.data(),
                        !p_.scalar_kernels);
+    busy_[kBalNodes * own.nt + t].s += wall_s() - c0;
+  }
 }
 
 void Solver::symmetry_forces() {
@@ -1223,12 +1291,14 @@ void Solver::integrate() {
   const Ownership& own = ownership();
 #pragma omp parallel num_threads(own.nt) reduction(| : nonfinite) reduction(max : vmax)
   for (int t = omp_get_thread_num(); t < own.nt; t += omp_get_num_threads()) {
+    const double c0 = wall_s();
     const std::int64_t j0 = own.dof[t], j1 = own.dof[t + 1];
     nonfinite |= integrate_dofs(j1 - j0, dof_imass_.data() + j0, f + j0, dt, alpha, v + j0, u + j0, &vmax);
     if (t == 0) {  // the projectile's, which the serial rigid-body motion below reads and writes
       const std::int64_t r0 = own.rest_dof_begin, r1 = own.rest_dof_end;
       nonfinite |= integrate_dofs(r1 - r0, dof_imass_.data() + r0, f + r0, dt, alpha, v + r0, u + r0, &vmax);
     }
+    busy_[kBalDofs * own.nt + t].s += wall_s() - c0;
   }
   // No node has moved along any axis by more than this since the start (the projectile's nodes
   // are counted before their rigid-body correction below; they are not contact candidates).

@@ -8,6 +8,7 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "material/mohr_coulomb.hpp"
 #include "model/model.hpp"
 #include "solver/fiber_coupling.hpp"
+#include "solver/balance.hpp"
 #include "solver/ownership.hpp"
 #include "solver/run_params.hpp"
 
@@ -110,6 +112,13 @@ class Solver {
   double estimate_dt();
   /// The threads' parts of the step (solver/ownership.hpp), for omp_get_max_threads() threads.
   const Ownership& ownership();
+  /// Every kBalanceEvery steps, each phase's thread shares moved towards the threads' measured
+  /// speed (solver/balance.hpp); random shares every step under RunParams::test_share_seed.
+  void balance_threads();
+  /// The shares of own_'s phases: element blocks, spring blocks, and the nodes' and degrees of
+  /// freedom's in element blocks (a thread's nodes are those of its blocks' elements).
+  void set_shares(const std::vector<std::int64_t>& elem_blocks, const std::vector<std::int64_t>& spring_blocks,
+                  const std::vector<std::int64_t>& node_blocks, const std::vector<std::int64_t>& dof_blocks);
 
   const Model& m_;
   RunParams p_;
@@ -168,7 +177,16 @@ class Solver {
   FiberCoupling fibers_;
   std::array<double, kPhaseCount> phase_s_{};
   Ownership own_;  ///< ownership(): the threads' ranges, for own_.nt threads
-  OwnedItems own_sym_;  ///< ownership(): the symmetry faces of each thread's elements
+  OwnedItems own_sym_;  ///< ownership(): the symmetry faces of each thread's elements (fixed shares)
+  /// The phases whose thread shares follow the threads' speed (balance_threads), and each
+  /// thread's busy seconds in them since the last move: busy_[phase * own_.nt + t].
+  enum BalancedPhase { kBalElements, kBalSprings, kBalNodes, kBalDofs, kBalCount };
+  static constexpr int kBalanceEvery = 256;   ///< steps between moves (about 0.2 s of plain-1080)
+  static constexpr double kBalanceGain = 0.5; ///< share of the way a move goes (damps the timing noise)
+  std::vector<BusyClock> busy_;
+  std::vector<std::int64_t> bal_nodes_, bal_dofs_;  ///< the nodes' and dofs' shares, in element blocks
+  int balance_steps_ = 0;
+  std::mt19937_64 share_rng_{0};
 };
 
 }  // namespace cdem

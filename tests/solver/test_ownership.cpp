@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <string>
 #include <vector>
 
 #include "model/model.hpp"
@@ -84,41 +85,65 @@ TEST(Ownership, ItemsInAnyOrderGoToTheirElementsThreadInTheirOrder) {
   }
 }
 
-TEST(Ownership, PlasticBreakingImpactIsTheSameForAnyThreadCount) {
-  // Enough elements for several blocks per thread, a projectile fast enough to yield and break.
+namespace {
+
+// The end state of a plastic, breaking impact: enough elements for several blocks per thread, a
+// projectile fast enough to yield and break.
+struct ImpactState {
+  std::vector<double> u, v, sig, sym, work;
+  std::vector<std::uint8_t> broken;
+  std::int64_t broken_springs = 0;
+};
+
+ImpactState run_impact(int nt, const RunParams& p) {
   TetMesh mesh = test::box_mesh(8, 8, 6, {0, 0, -0.03}, {0.04, 0.04, 0}, Part::Target);
   test::append(mesh, test::box_mesh(2, 2, 3, {0.0, 0.0, 0}, {0.006, 0.006, 0.012}, Part::Projectile));
   ModelParams mp;
   mp.velocity = 600;  // a quarter model: symmetry faces on x = 0 and y = 0
   Model m = build_model(mesh, test::kConcrete, test::kSteel, mp);
-  ASSERT_GT(m.num_concrete_elems, 4u * 64u) << "too few element blocks for 4 threads";
-  ASSERT_GT(m.num_sym(), 0u);
+  EXPECT_GT(m.num_concrete_elems, 4u * 64u) << "too few element blocks for 4 threads";
+  EXPECT_GT(m.num_sym(), 0u);
+  const int threads0 = omp_get_max_threads();
+  omp_set_num_threads(nt);
+  Solver s(m, p);
+  while (s.state().time < 1.5e-5) s.step();
+  omp_set_num_threads(threads0);
+  return {s.state().u, s.state().v, s.state().sig, s.state().sym_fn, s.state().work, s.state().sp_broken,
+          s.broken_springs()};
+}
+
+void expect_same(const ImpactState& a, const ImpactState& b, const std::string& what) {
+  EXPECT_TRUE(a.u == b.u) << what << ": displacements differ";
+  EXPECT_TRUE(a.v == b.v) << what << ": velocities differ";
+  EXPECT_TRUE(a.sig == b.sig) << what << ": stresses differ";
+  EXPECT_TRUE(a.broken == b.broken) << what << ": broken springs differ";
+  EXPECT_TRUE(a.sym == b.sym) << what << ": symmetry forces differ";
+  // The energy budget's terms too: each block's work summed in the blocks' order, not per thread.
+  EXPECT_TRUE(a.work == b.work) << what << ": work terms differ";
+}
+
+}  // namespace
+
+TEST(Ownership, PlasticBreakingImpactIsTheSameForAnyThreadCount) {
   RunParams p;
   p.stop_at_rest = false;
-  const int threads0 = omp_get_max_threads();
-  std::vector<std::vector<double>> u, v, sig;
-  std::vector<std::vector<std::uint8_t>> broken;
-  std::vector<std::vector<double>> sym, work;
-  for (int nt = 1; nt <= 4; ++nt) {
-    omp_set_num_threads(nt);
-    Solver s(m, p);
-    while (s.state().time < 1.5e-5) s.step();
-    if (nt == 1) EXPECT_GT(s.broken_springs(), 0) << "the impact must break springs";
-    u.push_back(s.state().u);
-    v.push_back(s.state().v);
-    sig.push_back(s.state().sig);
-    broken.push_back(s.state().sp_broken);
-    sym.push_back(s.state().sym_fn);
-    work.push_back(s.state().work);
-  }
-  omp_set_num_threads(threads0);
-  for (int k = 1; k < 4; ++k) {
-    EXPECT_TRUE(u[k] == u[0]) << k + 1 << " threads: displacements differ from 1 thread";
-    EXPECT_TRUE(v[k] == v[0]) << k + 1 << " threads: velocities differ from 1 thread";
-    EXPECT_TRUE(sig[k] == sig[0]) << k + 1 << " threads: stresses differ from 1 thread";
-    EXPECT_TRUE(broken[k] == broken[0]) << k + 1 << " threads: broken springs differ from 1 thread";
-    EXPECT_TRUE(sym[k] == sym[0]) << k + 1 << " threads: symmetry forces differ from 1 thread";
-    // The energy budget's terms too: each block's work summed in the blocks' order, not per thread.
-    EXPECT_TRUE(work[k] == work[0]) << k + 1 << " threads: work terms differ from 1 thread";
+  const ImpactState one = run_impact(1, p);
+  EXPECT_GT(one.broken_springs, 0) << "the impact must break springs";
+  for (int nt = 2; nt <= 4; ++nt) expect_same(run_impact(nt, p), one, std::to_string(nt) + " threads against 1");
+}
+
+// The shares of each phase follow the threads' speed (solver/balance.hpp), so they differ from run
+// to run: no share may change a result. New random shares every step, some of them empty, on 2 and
+// 3 threads: the same state as 1 thread and as the equal shares.
+TEST(Ownership, PlasticBreakingImpactIsTheSameForAnyShares) {
+  RunParams p;
+  p.stop_at_rest = false;
+  p.balance = false;
+  const ImpactState one = run_impact(1, p);
+  EXPECT_GT(one.broken_springs, 0) << "the impact must break springs";
+  for (int nt = 2; nt <= 3; ++nt) {
+    RunParams pr = p;
+    pr.test_share_seed = 12345 + nt;
+    expect_same(run_impact(nt, pr), one, std::to_string(nt) + " threads, random shares, against 1 thread");
   }
 }
