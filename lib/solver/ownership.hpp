@@ -9,6 +9,9 @@
 // cores share no cache (a round trip between them 560 ns), plain-1080 ran no faster on 2 threads
 // than on 1 (bench/changes.md, session 15).
 //
+// These are the shares a run starts from. Each phase's shares then follow the threads' measured
+// speed (solver/balance.hpp, Solver::balance_threads), the symmetry faces' excepted.
+//
 // Only the place of each item's computation changes with the ownership, never its operations: a
 // force, a node's sum, an update is the same for any thread count. So are the energy budget's
 // work terms: summed per block (the unit of the ranges), then over the blocks in their order.

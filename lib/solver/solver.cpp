@@ -1083,7 +1083,8 @@ void Solver::spring_forces() {
   {
     // Per-block buffers of the pairs' normals, relative increments, constants and forces.
     double nrm[9 * kSpringBlock], dub[9 * kSpringBlock], brk[3 * kSpringBlock], slow[3 * kSpringBlock];
-    // This thread's spring blocks: the surfaces whose side a is one of its elements.
+    // This thread's spring blocks: at the start, the surfaces whose side a is one of its elements;
+    // then as the shares follow the threads' speed (balance_threads).
     for (int t = omp_get_thread_num(); t < own.nt; t += omp_get_num_threads()) {
     const double c0 = wall_s();
     for (std::int64_t b = own.spring_block[t]; b < own.spring_block[t + 1]; ++b) {
