@@ -16,6 +16,8 @@ STEPS=${BENCH_STEPS:-1000}
 STEPS_FRC2=${BENCH_STEPS_FRC2:-60}
 SWEEP=${BENCH_SWEEP:-1}
 MD=results/bench.md
+# As Makefile.cases runs the cases: malloc's large blocks on transparent huge pages.
+export GLIBC_TUNABLES=${GLIBC_TUNABLES:-glibc.malloc.hugetlb=1}
 BIN=$BUILD/bin
 mkdir -p "$OUT" results
 
@@ -132,6 +134,7 @@ done
   echo "$LATE starts from plain-1080's state at step 50 000 (cdem-bench --state; $(field "$OUT/$LATE/bench.txt" broken_pairs start_step=) of its"
   echo "$(field "$OUT/plain-1080/bench.txt" node_pairs model=) node pairs broken), the state most of the run's steps are like."
   echo "\"output\" is the history rows and frames cdem-run's loop records (no file writes)."
+  echo "Environment: GLIBC_TUNABLES=$GLIBC_TUNABLES (malloc's large blocks on transparent huge pages, as Makefile.cases runs the cases)."
   echo "\"total per target tet\": the same wall time per step of a concrete element (the rigid projectile's"
   echo "tets are never stepped)."
   echo "Load average (1, 5, 15 min) before the runs: $LOAD0; after: $(cut -d' ' -f1-3 /proc/loadavg)"
