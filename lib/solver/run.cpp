@@ -227,12 +227,18 @@ void write_run(const std::string& path, const Model& model, const Solver& s, con
 
 const char* history_columns() { return kColumns; }
 
-void load_checkpoint(const std::string& path, Solver& solver) {
-  if (!std::filesystem::exists(path)) throw InputError(path + ": no such checkpoint");
-  h5::File f = h5::File::open(path);
+namespace {
+// The solver's state (and its fibres') from an open checkpoint file.
+void read_checkpoint_state(const h5::File& f, Solver& solver) {
   schema::require_kind(f, "checkpoint");
   read_state(f, "/state", solver.state());
   solver.fibers().read_state(f, "/state/fibers");
+}
+}  // namespace
+
+void load_checkpoint(const std::string& path, Solver& solver) {
+  if (!std::filesystem::exists(path)) throw InputError(path + ": no such checkpoint");
+  read_checkpoint_state(h5::File::open(path), solver);
 }
 
 RunSummary run_model(const Model& model, const RunParams& params, const std::string& out_path,
@@ -243,8 +249,8 @@ RunSummary run_model(const Model& model, const RunParams& params, const std::str
   double wall_before = 0;  // s: the wall time of the parts of a resumed run before this one
   if (resume) {
     if (!std::filesystem::exists(ckpt)) throw InputError(ckpt + ": no checkpoint to resume from");
-    load_checkpoint(ckpt, solver);
     h5::File f = h5::File::open(ckpt);
+    read_checkpoint_state(f, solver);
     read_recorder(f, rec);
     // Checkpoints from before the wall time was kept count from the resume.
     wall_before = f.has_attr("/state", "wall_seconds") ? f.attr_double("/state", "wall_seconds") : 0.0;

@@ -946,47 +946,47 @@ void Solver::element_forces() {
     // This thread's element blocks (solver/ownership.hpp; the shares follow the threads' speed,
     // solver/balance.hpp), its busy time measured.
     for (int t = omp_get_thread_num(); t < own.nt; t += omp_get_num_threads()) {
-    const double c0 = wall_s();
-    for (std::int64_t b = own.elem_block[t]; b < own.elem_block[t + 1]; ++b) {
-      const std::int64_t e0 = b * kElemBlock, e1 = std::min(nce, e0 + kElemBlock);
-      double w[2] = {0, 0};
-      if (p_.scalar_kernels)
-        std::fill(slow, slow + (e1 - e0), std::uint8_t{1});
-      else
-        elements_elastic(e0, e1, x0, u, v, elem_dm0inv_.data(), elem_erosion_pre_.data(), elem_v0_.data(),
-                         s_.alive.data(), dt,
-                         beta, erode, s_.sig.data(), plastic ? &mc_ : nullptr, s_.mc.data(), ec, f, slow, w);
-      // The block's work (its own sums: the same for any thread count, see below).
-      bw[2 * b] = w[0];
-      bw[2 * b + 1] = w[1];
-      // The rest one by one: dead, eroding, inverted or possibly yielding elements (most blocks
-      // have none: their flags are tested 8 at a time, where one at a time was 9.7 instructions
-      // per element-step on plain-1080, counts.sh).
-      if (!any_nonzero(slow, static_cast<std::size_t>(e1 - e0))) continue;
-      for (std::int64_t e = e0; e < e1; ++e) {
-        if (!slow[e - e0]) continue;
-        double* fe = f + 12 * e;  // element e owns block nodes 4e .. 4e+3
-        if (!s_.alive[e]) {
-          for (int q = 0; q < 12; ++q) fe[q] = 0.0;
-          continue;
+      const double c0 = wall_s();
+      for (std::int64_t b = own.elem_block[t]; b < own.elem_block[t + 1]; ++b) {
+        const std::int64_t e0 = b * kElemBlock, e1 = std::min(nce, e0 + kElemBlock);
+        double w[2] = {0, 0};
+        if (p_.scalar_kernels)
+          std::fill(slow, slow + (e1 - e0), std::uint8_t{1});
+        else
+          elements_elastic(e0, e1, x0, u, v, elem_dm0inv_.data(), elem_erosion_pre_.data(), elem_v0_.data(),
+                           s_.alive.data(), dt,
+                           beta, erode, s_.sig.data(), plastic ? &mc_ : nullptr, s_.mc.data(), ec, f, slow, w);
+        // The block's work (its own sums: the same for any thread count, see below).
+        bw[2 * b] = w[0];
+        bw[2 * b + 1] = w[1];
+        // The rest one by one: dead, eroding, inverted or possibly yielding elements (most blocks
+        // have none: their flags are tested 8 at a time, where one at a time was 9.7 instructions
+        // per element-step on plain-1080, counts.sh).
+        if (!any_nonzero(slow, static_cast<std::size_t>(e1 - e0))) continue;
+        for (std::int64_t e = e0; e < e1; ++e) {
+          if (!slow[e - e0]) continue;
+          double* fe = f + 12 * e;  // element e owns block nodes 4e .. 4e+3
+          if (!s_.alive[e]) {
+            for (int q = 0; q < 12; ++q) fe[q] = 0.0;
+            continue;
+          }
+          ++n_scalar;
+          ElementResult r = element_kernel(x0 + 12 * e, u + 12 * e, v + 12 * e, nullptr, dt, beta,
+                                           &elem_dm0inv_[9 * e], elem_v0_[e], erode, &s_.sig[6 * e],
+                                           plastic ? &mc_ : nullptr, plastic ? &s_.mc[4 * e] : nullptr,
+                                           ec, fe);
+          if (r.status == ElementResult::kEroded) {
+            s_.alive[e] = 0;
+            newly_eroded = true;
+            for (int q = 0; q < 12; ++q) fe[q] = 0.0;
+          } else if (r.status == ElementResult::kInverted) {
+            bad = std::max(bad, e);
+          }
+          bw[2 * b] += r.work;
+          bw[2 * b + 1] += r.damping_work;
         }
-        ++n_scalar;
-        ElementResult r = element_kernel(x0 + 12 * e, u + 12 * e, v + 12 * e, nullptr, dt, beta,
-                                         &elem_dm0inv_[9 * e], elem_v0_[e], erode, &s_.sig[6 * e],
-                                         plastic ? &mc_ : nullptr, plastic ? &s_.mc[4 * e] : nullptr,
-                                         ec, fe);
-        if (r.status == ElementResult::kEroded) {
-          s_.alive[e] = 0;
-          newly_eroded = true;
-          for (int q = 0; q < 12; ++q) fe[q] = 0.0;
-        } else if (r.status == ElementResult::kInverted) {
-          bad = std::max(bad, e);
-        }
-        bw[2 * b] += r.work;
-        bw[2 * b + 1] += r.damping_work;
       }
-    }
-    busy_[kBalElements * own.nt + t].s += wall_s() - c0;
+      busy_[kBalElements * own.nt + t].s += wall_s() - c0;
     }
   }
   // The work terms as the sum of the blocks' sums in the blocks' order: the same bits for any
@@ -1086,60 +1086,60 @@ void Solver::spring_forces() {
     // This thread's spring blocks: at the start, the surfaces whose side a is one of its elements;
     // then as the shares follow the threads' speed (balance_threads).
     for (int t = omp_get_thread_num(); t < own.nt; t += omp_get_num_threads()) {
-    const double c0 = wall_s();
-    for (std::int64_t b = own.spring_block[t]; b < own.spring_block[t + 1]; ++b) {
-      const std::int64_t s0 = b * kSpringBlock, s1 = std::min<std::int64_t>(nvs, s0 + kSpringBlock);
-      const int np = static_cast<int>(3 * (s1 - s0));
-      // Gather: the current normal of the a-side face (the pair's faces stay close while the
-      // springs hold) and each pair's relative displacement increment (solver/spring_gather.hpp).
-      const std::int64_t p0 = 3 * s0;
-      // Only a pair broken but still paired (flag 1) can be a closed crack. memchr scans the
-      // block's flag bytes many at a time; the scalar scan of the doubles it replaces was 8 % of
-      // springs_intact's samples (perf). A block with no broken pair needs no flags in its planes.
-      const bool any_paired_broken = std::memchr(sbr + p0, 1, static_cast<std::size_t>(np)) != nullptr;
-      const bool any_broken = any_nonzero(sbr + p0, static_cast<std::size_t>(np));
-      spring_gather(SpringGatherIn{s0, s1, nvs, vsg, x0, u, v, sbr, dt},
-                    SpringGatherOut{kB, nrm, dub, any_broken ? brk : nullptr}, !p_.scalar_kernels && spring_vec_ok_[b]);
-      double w[2] = {0, 0};
-      std::int64_t nslow = np;
-      if (p_.scalar_kernels)
-        std::fill(slow, slow + np, 1.0);
-      else
-        nslow = springs_intact(np, nrm, dub, pc + p0, npr, brk, tan_phi, a_damp, breakable, lost_close, sfn + p0, sfs + p0,
-                       sfs + npr + p0, sfs + 2 * npr + p0, sdn + p0, sds + p0, sds + npr + p0,
-                       sds + 2 * npr + p0, slow, pf + 3 * p0, w, any_paired_broken, any_broken);
-      // The rest (broken, breaking or slipping pairs) through the full kernel; most blocks have
-      // none (away from the impact), and skip the scan.
-      for (int q = 0; q < (nslow > 0 ? np : 0); ++q) {
-        if (slow[q] == 0.0) continue;
-        if (slow[q] == 2.0) {  // open, and now too far from its partner: separated for good
-          sbr[p0 + q] = 2;
-          continue;
+      const double c0 = wall_s();
+      for (std::int64_t b = own.spring_block[t]; b < own.spring_block[t + 1]; ++b) {
+        const std::int64_t s0 = b * kSpringBlock, s1 = std::min<std::int64_t>(nvs, s0 + kSpringBlock);
+        const int np = static_cast<int>(3 * (s1 - s0));
+        // Gather: the current normal of the a-side face (the pair's faces stay close while the
+        // springs hold) and each pair's relative displacement increment (solver/spring_gather.hpp).
+        const std::int64_t p0 = 3 * s0;
+        // Only a pair broken but still paired (flag 1) can be a closed crack. memchr scans the
+        // block's flag bytes many at a time; the scalar scan of the doubles it replaces was 8 % of
+        // springs_intact's samples (perf). A block with no broken pair needs no flags in its planes.
+        const bool any_paired_broken = std::memchr(sbr + p0, 1, static_cast<std::size_t>(np)) != nullptr;
+        const bool any_broken = any_nonzero(sbr + p0, static_cast<std::size_t>(np));
+        spring_gather(SpringGatherIn{s0, s1, nvs, vsg, x0, u, v, sbr, dt},
+                      SpringGatherOut{kB, nrm, dub, any_broken ? brk : nullptr}, !p_.scalar_kernels && spring_vec_ok_[b]);
+        double w[2] = {0, 0};
+        std::int64_t nslow = np;
+        if (p_.scalar_kernels)
+          std::fill(slow, slow + np, 1.0);
+        else
+          nslow = springs_intact(np, nrm, dub, pc + p0, npr, brk, tan_phi, a_damp, breakable, lost_close, sfn + p0, sfs + p0,
+                         sfs + npr + p0, sfs + 2 * npr + p0, sdn + p0, sds + p0, sds + npr + p0,
+                         sds + 2 * npr + p0, slow, pf + 3 * p0, w, any_paired_broken, any_broken);
+        // The rest (broken, breaking or slipping pairs) through the full kernel; most blocks have
+        // none (away from the impact), and skip the scan.
+        for (int q = 0; q < (nslow > 0 ? np : 0); ++q) {
+          if (slow[q] == 0.0) continue;
+          if (slow[q] == 2.0) {  // open, and now too far from its partner: separated for good
+            sbr[p0 + q] = 2;
+            continue;
+          }
+          const std::int64_t p = p0 + q;
+          const double* c = pc + p;  // its constants, a plane apart
+          SpringConsts sc{c[0], c[npr], c[2 * npr], c[3 * npr], tan_phi, beta, breakable};
+          sc.lost = lost_close;
+          sc.lost_far = c[4 * npr];
+          const double nq[3] = {nrm[q], nrm[q + kB], nrm[q + 2 * kB]};
+          const double dq[3] = {dub[q], dub[q + kB], dub[q + 2 * kB]};
+          double fsq[3] = {sfs[p], sfs[npr + p], sfs[2 * npr + p]};
+          double dsq[3] = {sds[p], sds[npr + p], sds[2 * npr + p]};
+          double fq[3];
+          ++n_scalar;
+          const SpringWork sw = semi_spring_step(sc, nq, dq, dt, sfn[p], fsq, sdn[p], dsq, sbr[p], fq);
+          for (int i = 0; i < 3; ++i) {
+            sfs[i * npr + p] = fsq[i];
+            sds[i * npr + p] = dsq[i];
+            pf[3 * p + i] = fq[i];
+          }
+          w[0] += sw.work;
+          w[1] += sw.damping_work;
         }
-        const std::int64_t p = p0 + q;
-        const double* c = pc + p;  // its constants, a plane apart
-        SpringConsts sc{c[0], c[npr], c[2 * npr], c[3 * npr], tan_phi, beta, breakable};
-        sc.lost = lost_close;
-        sc.lost_far = c[4 * npr];
-        const double nq[3] = {nrm[q], nrm[q + kB], nrm[q + 2 * kB]};
-        const double dq[3] = {dub[q], dub[q + kB], dub[q + 2 * kB]};
-        double fsq[3] = {sfs[p], sfs[npr + p], sfs[2 * npr + p]};
-        double dsq[3] = {sds[p], sds[npr + p], sds[2 * npr + p]};
-        double fq[3];
-        ++n_scalar;
-        const SpringWork sw = semi_spring_step(sc, nq, dq, dt, sfn[p], fsq, sdn[p], dsq, sbr[p], fq);
-        for (int i = 0; i < 3; ++i) {
-          sfs[i * npr + p] = fsq[i];
-          sds[i * npr + p] = dsq[i];
-          pf[3 * p + i] = fq[i];
-        }
-        w[0] += sw.work;
-        w[1] += sw.damping_work;
+        bw[2 * b] = w[0];
+        bw[2 * b + 1] = w[1];
       }
-      bw[2 * b] = w[0];
-      bw[2 * b + 1] = w[1];
-    }
-    busy_[kBalSprings * own.nt + t].s += wall_s() - c0;
+      busy_[kBalSprings * own.nt + t].s += wall_s() - c0;
     }
   }
   // The blocks' sums in the blocks' order (the same for any thread count).

@@ -25,6 +25,19 @@ void expect_partition(const std::vector<std::int64_t>& b, std::int64_t n, std::i
   for (std::size_t t = 0; t + 1 < b.size(); ++t) EXPECT_GE(b[t + 1] - b[t], min_share) << "thread " << t;
 }
 
+// The bounds after `moves` moves of the given gain, each timed at the threads' costs per unit;
+// every move's bounds a partition of their units with at least min_share each.
+std::vector<std::int64_t> after_moves(std::vector<std::int64_t> b, const std::vector<double>& cost, int moves,
+                                      double gain, std::int64_t min_share) {
+  const std::int64_t n = b.back();
+  for (int it = 0; it < moves; ++it) {
+    const auto busy = busy_for(b, cost);
+    b = rebalance(b, busy.data(), gain);
+    expect_partition(b, n, min_share);
+  }
+  return b;
+}
+
 }  // namespace
 
 TEST(Balance, EqualSpeedsKeepTheShares) {
@@ -35,12 +48,7 @@ TEST(Balance, EqualSpeedsKeepTheShares) {
 
 TEST(Balance, AThreadTwiceAsSlowEndsWithHalfTheShare) {
   // 300 units, thread 1 twice the cost per unit: the phase ends together at 200 / 100.
-  std::vector<std::int64_t> b{0, 150, 300};
-  for (int it = 0; it < 30; ++it) {
-    const auto busy = busy_for(b, {1e-6, 2e-6});
-    b = rebalance(b, busy.data(), 0.5);
-    expect_partition(b, 300, 1);
-  }
+  const auto b = after_moves({0, 150, 300}, {1e-6, 2e-6}, 30, 0.5, 1);
   EXPECT_NEAR(static_cast<double>(b[1]), 200.0, 1.0);
   // Gain 1 goes there in one move.
   std::vector<std::int64_t> c{0, 150, 300};
@@ -53,24 +61,14 @@ TEST(Balance, AThreadTwiceAsSlowEndsWithHalfTheShare) {
 
 TEST(Balance, ThreeThreadsMeetInProportionToTheirSpeeds) {
   // Speeds 1 : 2 : 1 (costs 2, 1, 2): shares 100 : 200 : 100 of 400.
-  std::vector<std::int64_t> b{0, 133, 266, 400};
-  for (int it = 0; it < 40; ++it) {
-    const auto busy = busy_for(b, {2e-6, 1e-6, 2e-6});
-    b = rebalance(b, busy.data(), 0.5);
-    expect_partition(b, 400, 1);
-  }
+  const auto b = after_moves({0, 133, 266, 400}, {2e-6, 1e-6, 2e-6}, 40, 0.5, 1);
   EXPECT_NEAR(static_cast<double>(b[1]), 100.0, 1.0);
   EXPECT_NEAR(static_cast<double>(b[2]), 300.0, 1.0);
 }
 
 TEST(Balance, EveryThreadKeepsAUnitAndUnmeasuredThreadsCountAtTheMean) {
   // A thread a million times slower still keeps one unit (its speed stays measured).
-  std::vector<std::int64_t> b{0, 5, 10};
-  for (int it = 0; it < 20; ++it) {
-    const auto busy = busy_for(b, {1e-9, 1e-3});
-    b = rebalance(b, busy.data(), 1.0);
-    expect_partition(b, 10, 1);
-  }
+  const auto b = after_moves({0, 5, 10}, {1e-9, 1e-3}, 20, 1.0, 1);
   EXPECT_EQ(b[1], 9);
   // Nothing measured (no time, or not finite): the shares stay.
   std::vector<BusyClock> none(2);
