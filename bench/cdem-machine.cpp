@@ -1,6 +1,8 @@
 // cdem-machine: what the host's cores can do for the benchmark (issue 7), so that results/bench.md
 // says what its 2-thread figures ran on: the round trip of a cache line between CPU 0 and each
-// other CPU, and the memory bandwidth of a triad (a = b + s c) on 1 thread and on all of them.
+// other CPU, and the memory bandwidth of a triad (a = b + s c) on 1 thread and on all of them;
+// with --mountain, also the triad on 1 thread over footprints of 3 to 192 MB, where the bandwidth
+// halves once the arrays outgrow the last-level cache (the sweep's meshes do the same).
 //
 // Why: a virtual machine's "2 cores" are not always the same hardware. In session 15 a cache line
 // took 564 ns to go from one core to the other and back (no shared cache) and the triad ran at
@@ -71,8 +73,10 @@ double round_trip_ns(int a, int b, int trips) {
 }
 
 /// Triad bandwidth, GB/s (3 arrays of n doubles: 2 read, 1 written, counted 24 B per element),
-/// on nt threads, the fastest of `repeat` passes (the first touch by the same threads).
-double triad_gbs(std::size_t n, int nt, int repeat) {
+/// on nt threads, the fastest of `repeat` timings (the first touch by the same threads). Each
+/// timing runs the triad `passes` times over the arrays: arrays that fit in a cache are then timed
+/// over many passes (one pass of a few MB is too short for the clock), and stay in it.
+double triad_gbs(std::size_t n, int nt, int repeat, int passes = 1) {
   std::vector<double> a(n), b(n), c(n);
   double best = 0;
 #pragma omp parallel for num_threads(nt) schedule(static)
@@ -83,10 +87,12 @@ double triad_gbs(std::size_t n, int nt, int repeat) {
   }
   for (int r = 0; r < repeat; ++r) {
     const auto t0 = clock_type::now();
+    for (int k = 0; k < passes; ++k) {
 #pragma omp parallel for num_threads(nt) schedule(static)
-    for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) a[i] = b[i] + 3.0 * c[i];
+      for (std::int64_t i = 0; i < static_cast<std::int64_t>(n); ++i) a[i] = b[i] + 3.0 * c[i];
+    }
     const double s = std::chrono::duration<double>(clock_type::now() - t0).count();
-    best = std::max(best, 24.0 * static_cast<double>(n) / s / 1e9);
+    best = std::max(best, 24.0 * static_cast<double>(n) * passes / s / 1e9);
   }
   if (a[n / 2] != 7.0) throw cdem::InputError("triad: wrong result");  // keeps the loop
   return best;
@@ -97,16 +103,19 @@ double triad_gbs(std::size_t n, int nt, int repeat) {
 int main(int argc, char** argv) {
   const cdem::ToolInfo info{"cdem-machine",
                             "the cores' cache-line round trip and the memory bandwidth, for the benchmark",
-                            "cdem-machine --size-mb 256 --repeat 5"};
+                            "cdem-machine --size-mb 256 --repeat 5 --mountain"};
   CLI::App app;
   cdem::setup_app(app, info);
   int size_mb = 256, repeat = 5, trips = 100000;
+  bool mountain = false;
   app.add_option("--size-mb", size_mb, "Size of each of the triad's 3 arrays, MB (well above the caches)")
       ->capture_default_str()
       ->check(CLI::Range(1, 16384));
   app.add_option("--repeat", repeat, "Passes of each measurement (the fastest is reported)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
+  app.add_flag("--mountain", mountain,
+               "Also the triad on 1 thread over footprints of 3 to 192 MB (where the last-level cache ends)");
   app.add_option("--trips", trips, "Round trips per timing of the cache line")
       ->capture_default_str()
       ->check(CLI::Range(1000, 100000000));
@@ -130,6 +139,16 @@ int main(int argc, char** argv) {
     const std::size_t n = static_cast<std::size_t>(size_mb) * (1u << 20) / sizeof(double);
     std::printf("triad_gbs_threads_1=%.1f\n", triad_gbs(n, 1, repeat));
     if (nt > 1) std::printf("triad_gbs_threads_%d=%.1f\n", nt, triad_gbs(n, nt, repeat));
+    // The triad on 1 thread over footprints (3 arrays) from 3 MB to 192 MB: where the bandwidth
+    // falls shows how much the last-level cache holds for one core (the sweep's meshes cost more per
+    // element-step once their arrays no longer fit, results/bench.md). About 0.4 GB moved per timing.
+    if (mountain) {
+      for (int mb = 1; mb <= 64; mb *= 2) {
+        const std::size_t m = static_cast<std::size_t>(mb) * (1u << 20) / sizeof(double);
+        const int passes = std::max(1, 128 / mb);
+        std::printf("triad_gbs_threads_1_footprint_mb_%d=%.1f\n", 3 * mb, triad_gbs(m, 1, repeat, passes));
+      }
+    }
     return 0;
   });
 }

@@ -22,10 +22,10 @@ BIN=$BUILD/bin
 mkdir -p "$OUT" results
 
 cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DCDEM_BUILD_BENCH=ON >/dev/null
-cmake --build "$BUILD" -j2 --target cdem-mesh cdem-build cdem-fibers cdem-run cdem-bench >/dev/null
+cmake --build "$BUILD" -j2 --target cdem-mesh cdem-build cdem-fibers cdem-run cdem-bench cdem-machine >/dev/null
 # The cores' cache-line round trip and the memory bandwidth (bench/cdem-machine.cpp): what the
 # 2-thread figures ran on.
-MACHINE=$("$BIN/cdem-machine" --repeat 5)
+MACHINE=$("$BIN/cdem-machine" --repeat 5 --mountain)
 mfield() { echo "$MACHINE" | sed -n "s/^$1=//p" | head -1; }
 
 # model NAME CASE [extra cdem-mesh options]: mesh (+ fibres) and model under $OUT/NAME.
@@ -68,7 +68,10 @@ RUNS=("plain-1080 plain-1080 $STEPS 100" "$LATE plain-1080 $STEPS 100" "frc3-108
 
 # Sweep: the plain-1080 geometry with every element size scaled by s (tets ~ 1 / s^3). Each
 # mesh is timed over steps of about the same total work (~16 M element-steps, at least 20).
-SWEEP_SCALES=(1 0.63 0.397 0.25)
+# The issue's four sizes (15 k, 60 k, 240 k, 1 M: s = 1, 0.63, 0.397, 0.25) and two more, 1.26 and
+# 0.8 (16 and 65 MB of arrays), on either side of where the last-level cache ends (32 MB here).
+SWEEP_SCALES=(1.26 1 0.8 0.63 0.397 0.25)
+SWEEP_BASE=1  # the 15 k mesh the issue's "within 20 %" compares with
 if [ "$SWEEP" != 0 ]; then
   for s in "${SWEEP_SCALES[@]}"; do
     name=sweep-$s
@@ -123,6 +126,8 @@ done
   echo "$(free -g | awk '/Mem:/{print $2}') GB RAM; $(c++ --version | head -1); $(date -u +%Y-%m-%d)."
   echo "The cores (cdem-machine, before the runs): a cache line's round trip between CPU 0 and CPU 1"
   echo "$(mfield round_trip_ns_cpu0_cpu1) ns; memory triad $(mfield triad_gbs_threads_1) GB/s on 1 thread, $(mfield triad_gbs_threads_2) GB/s on 2."
+  echo "The triad on 1 thread by footprint (its 3 arrays; cdem-machine --mountain):"
+  echo "$(echo "$MACHINE" | sed -n 's/^triad_gbs_threads_1_footprint_mb_\([0-9]*\)=\(.*\)/\1 MB \2/p' | paste -sd, | sed 's/,/, /g') GB/s."
   echo "(Session 15's host: 564 ns, 35 and 60 GB/s. The round trip is what a thread waits for a line the"
   echo "other core wrote, docs/model.md \"Threads\"; the 2-thread triad is the memory bandwidth the large"
   echo "meshes' 2-thread runs share. The host's vCPUs are not always the same hardware.)"
@@ -174,16 +179,20 @@ done
     echo "in \"tets\" but never stepped): per tet of the model the small meshes look cheaper by that share;"
     echo "\"target tets\" are the concrete elements each step computes (timed in the rounds above)."
     echo
-    echo "| s | tets | target tets | steps | ns/element-step 1 thread | 2 threads | speed-up | vs smallest (1 thread) | ns/target-tet-step 1 thread | vs smallest | memory B/element (model + solver) |"
-    echo "|---|---|---|---|---|---|---|---|---|---|---|"
-    base=""; tbase=""
+    echo "\"vs 15 k\": against the s = $SWEEP_BASE mesh, the issue's 15 k tets. \"arrays\": the model's and the solver's heap"
+    echo "(memory per element x tets), nearly all of which every step reads. Where they outgrow the"
+    echo "last-level cache the triad's bandwidth halves (the mountain above), and the step's cost rises."
+    echo
+    echo "| s | tets | target tets | arrays MB | steps | ns/element-step 1 thread | 2 threads | speed-up | ns/target-tet-step 1 thread | vs 15 k | ns/target-tet-step 2 threads | vs 15 k | memory B/element (model + solver) |"
+    echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+    fb=$OUT/sweep-$SWEEP_BASE/bench.txt
+    tb1=$(field "$fb" target_grind_ns threads=1); tb2=$(field "$fb" target_grind_ns threads=2)
     for s in "${SWEEP_SCALES[@]}"; do
       f=$OUT/sweep-$s/bench.txt
       g1=$(field "$f" grind_ns threads=1); g2=$(field "$f" grind_ns threads=2)
-      t1=$(field "$f" target_grind_ns threads=1)
-      [ -z "$base" ] && base=$g1
-      [ -z "$tbase" ] && tbase=$t1
-      echo "| $s | $(field "$f" elements model=) | $(field "$f" target_elements model=) | $(field "$f" steps threads=1) | $g1 | $g2 | $(awk -v a="$g1" -v b="$g2" 'BEGIN{printf "%.2f", a / b}') | $(awk -v a="$g1" -v b="$base" 'BEGIN{printf "%+.0f %%", 100 * (a / b - 1)}') | $t1 | $(awk -v a="$t1" -v b="$tbase" 'BEGIN{printf "%+.0f %%", 100 * (a / b - 1)}') | $(field "$f" total memory_bytes) |"
+      t1=$(field "$f" target_grind_ns threads=1); t2=$(field "$f" target_grind_ns threads=2)
+      ne=$(field "$f" elements model=); mb=$(field "$f" total memory_bytes)
+      echo "| $s | $ne | $(field "$f" target_elements model=) | $(awk -v a="$ne" -v b="$mb" 'BEGIN{printf "%.0f", a * b / 1e6}') | $(field "$f" steps threads=1) | $g1 | $g2 | $(awk -v a="$g1" -v b="$g2" 'BEGIN{printf "%.2f", a / b}') | $t1 | $(awk -v a="$t1" -v b="$tb1" 'BEGIN{printf "%+.0f %%", 100 * (a / b - 1)}') | $t2 | $(awk -v a="$t2" -v b="$tb2" 'BEGIN{printf "%+.0f %%", 100 * (a / b - 1)}') | $mb |"
     done
   fi
   echo
