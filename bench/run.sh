@@ -6,7 +6,9 @@
 # Environment: BENCH_OUT (work files, default out/bench), BENCH_REPEAT (runs per measurement, the
 # fastest is kept: default 5), BENCH_STEPS (timed steps on the paper's mesh, default 1000),
 # BENCH_STEPS_FRC2 (timed steps of frc2-970, default 60: about 40 ms a step), BENCH_SWEEP=0 to
-# skip the sweep.  Models are made once and reused (delete BENCH_OUT to redo).
+# skip the sweep, BENCH_RENDER=1 to write results/bench.md again from the last run's files in
+# BENCH_OUT without timing anything (after an edit of bench/changes.md, which it ends with).
+# Models are made once and reused (delete BENCH_OUT to redo).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${1:-${BUILD:-build}}
@@ -25,7 +27,14 @@ cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DCDEM_BUILD_BENCH=ON >/dev/nu
 cmake --build "$BUILD" -j2 --target cdem-mesh cdem-build cdem-fibers cdem-run cdem-bench cdem-machine >/dev/null
 # The cores' cache-line round trip and the memory bandwidth (bench/cdem-machine.cpp): what the
 # 2-thread figures ran on.
-MACHINE=$("$BIN/cdem-machine" --repeat 5 --mountain)
+RENDER=${BENCH_RENDER:-0}
+if [ "$RENDER" != 0 ]; then
+  [ -f "$OUT/machine.txt" ] && [ -f "$OUT/run.txt" ] || { echo "run.sh: no earlier run in $OUT to render" >&2; exit 1; }
+  MACHINE=$(cat "$OUT/machine.txt")
+else
+  MACHINE=$("$BIN/cdem-machine" --repeat 5 --mountain)
+  echo "$MACHINE" >"$OUT/machine.txt"
+fi
 mfield() { echo "$MACHINE" | sed -n "s/^$1=//p" | head -1; }
 
 # model NAME CASE [extra cdem-mesh options]: mesh (+ fibres) and model under $OUT/NAME.
@@ -33,6 +42,10 @@ model() {
   local name=$1 case=cases/$2/case.ini; shift 2
   local d=$OUT/$name
   mkdir -p "$d"
+  if [ "$RENDER" != 0 ]; then
+    [ -f "$d/model.h5" ] || { echo "run.sh: $d/model.h5 missing: nothing to render" >&2; exit 1; }
+    return 0
+  fi
   if [ ! -f "$d/model.h5" ]; then
     [ -f "$d/mesh.h5" ] || "$BIN/cdem-mesh" --config "$case" "$@" -o "$d/mesh.h5" >"$d/mesh.txt"
     local fib=()
@@ -56,7 +69,7 @@ model frc2-970 frc2-970
 LATE=plain-1080-s50k
 mkdir -p "$OUT/$LATE"
 ln -sf ../plain-1080/model.h5 "$OUT/$LATE/model.h5"
-if [ ! -f "$OUT/$LATE/state.h5" ]; then
+if [ ! -f "$OUT/$LATE/state.h5" ] && [ "$RENDER" = 0 ]; then
   "$BIN/cdem-run" "$OUT/plain-1080/model.h5" --config cases/plain-1080/case.ini --threads 2 --max-steps 50000 \
     --checkpoint-every 50000 -q -o "$OUT/$LATE/run.h5" >"$OUT/$LATE/run.txt"
   mv "$OUT/$LATE/run.h5.ckpt.h5" "$OUT/$LATE/state.h5"
@@ -72,6 +85,7 @@ RUNS=("plain-1080 plain-1080 $STEPS 100" "$LATE plain-1080 $STEPS 100" "frc3-108
 # 0.8 (16 and 65 MB of arrays), on either side of where the last-level cache ends (32 MB here).
 SWEEP_SCALES=(1.26 1 0.8 0.63 0.397 0.25)
 SWEEP_BASE=1  # the 15 k mesh the issue's "within 20 %" compares with
+SWEEP_BEYOND=0.63  # the smallest mesh of the issue's sizes whose arrays are well beyond the cache (128 MB)
 if [ "$SWEEP" != 0 ]; then
   for s in "${SWEEP_SCALES[@]}"; do
     name=sweep-$s
@@ -89,6 +103,7 @@ fi
 # and the speed-ups then compare the same minutes of the host. (Timed one model after the other,
 # the host's drift from minute to minute, 20 % and more, was as large as the differences the
 # sweep is for, and a slow minute could take all of one model's runs.)
+if [ "$RENDER" = 0 ]; then
 LOAD0=$(cut -d' ' -f1-3 /proc/loadavg)
 for run in "${RUNS[@]}"; do
   read -r name _ _ _ <<<"$run"
@@ -102,6 +117,16 @@ for r in $(seq "$REPEAT"); do
       --threads-list 1,2 --steps "$steps" --warmup "$warmup" --repeat 1 | tee "$OUT/$name/round-$r.txt"
   done
 done
+# What the header reports of the run, kept for BENCH_RENDER.
+{
+  echo "date=$(date -u +%Y-%m-%d)"
+  echo "load0=$LOAD0"
+  echo "load1=$(cut -d' ' -f1-3 /proc/loadavg)"
+  echo "repeat=$REPEAT"
+} >"$OUT/run.txt"
+fi
+rfield() { sed -n "s/^$1=//p" "$OUT/run.txt" | head -1; }
+REPEAT=$(rfield repeat)
 # Each model's bench.txt: its header lines, then per thread count the fastest round's line.
 for run in "${RUNS[@]}"; do
   read -r name _ _ _ <<<"$run"
@@ -123,7 +148,7 @@ done
   echo "on this shared host: \`bash bench/ab.sh BENCH_A BENCH_B\` (paired runs, one per core); deterministic"
   echo "counts (instructions, cache misses, mispredicted branches by function): \`bash bench/counts.sh BENCH\`."
   echo "Machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores available,"
-  echo "$(free -g | awk '/Mem:/{print $2}') GB RAM; $(c++ --version | head -1); $(date -u +%Y-%m-%d)."
+  echo "$(free -g | awk '/Mem:/{print $2}') GB RAM; $(c++ --version | head -1); $(rfield date)."
   echo "The cores (cdem-machine, before the runs): a cache line's round trip between CPU 0 and CPU 1"
   echo "$(mfield round_trip_ns_cpu0_cpu1) ns; memory triad $(mfield triad_gbs_threads_1) GB/s on 1 thread, $(mfield triad_gbs_threads_2) GB/s on 2."
   echo "The triad on 1 thread by footprint (its 3 arrays; cdem-machine --mountain):"
@@ -142,7 +167,7 @@ done
   echo "Environment: GLIBC_TUNABLES=$GLIBC_TUNABLES (malloc's large blocks on transparent huge pages, as Makefile.cases runs the cases)."
   echo "\"total per target tet\": the same wall time per step of a concrete element (the rigid projectile's"
   echo "tets are never stepped)."
-  echo "Load average (1, 5, 15 min) before the runs: $LOAD0; after: $(cut -d' ' -f1-3 /proc/loadavg)"
+  echo "Load average (1, 5, 15 min) before the runs: $(rfield load0); after: $(rfield load1)"
   echo "(above 1, other processes shared the cores: 2-thread figures are then not meaningful)."
   echo
   echo "## plain-1080, frc3-1080 and frc2-970 at the paper's mesh"
@@ -183,16 +208,20 @@ done
     echo "(memory per element x tets), nearly all of which every step reads. Where they outgrow the"
     echo "last-level cache the triad's bandwidth halves (the mountain above), and the step's cost rises."
     echo
-    echo "| s | tets | target tets | arrays MB | steps | ns/element-step 1 thread | 2 threads | speed-up | ns/target-tet-step 1 thread | vs 15 k | ns/target-tet-step 2 threads | vs 15 k | memory B/element (model + solver) |"
-    echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+    echo "\"vs 54 k\" (1 thread): against the s = $SWEEP_BEYOND mesh, whose arrays are already beyond the cache: how the"
+    echo "cost grows with the size once every mesh streams from memory."
+    echo
+    echo "| s | tets | target tets | arrays MB | steps | ns/element-step 1 thread | 2 threads | speed-up | ns/target-tet-step 1 thread | vs 15 k | vs 54 k | ns/target-tet-step 2 threads | vs 15 k | memory B/element (model + solver) |"
+    echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
     fb=$OUT/sweep-$SWEEP_BASE/bench.txt
     tb1=$(field "$fb" target_grind_ns threads=1); tb2=$(field "$fb" target_grind_ns threads=2)
+    tz1=$(field "$OUT/sweep-$SWEEP_BEYOND/bench.txt" target_grind_ns threads=1)
     for s in "${SWEEP_SCALES[@]}"; do
       f=$OUT/sweep-$s/bench.txt
       g1=$(field "$f" grind_ns threads=1); g2=$(field "$f" grind_ns threads=2)
       t1=$(field "$f" target_grind_ns threads=1); t2=$(field "$f" target_grind_ns threads=2)
       ne=$(field "$f" elements model=); mb=$(field "$f" total memory_bytes)
-      echo "| $s | $ne | $(field "$f" target_elements model=) | $(awk -v a="$ne" -v b="$mb" 'BEGIN{printf "%.0f", a * b / 1e6}') | $(field "$f" steps threads=1) | $g1 | $g2 | $(awk -v a="$g1" -v b="$g2" 'BEGIN{printf "%.2f", a / b}') | $t1 | $(awk -v a="$t1" -v b="$tb1" 'BEGIN{printf "%+.0f %%", 100 * (a / b - 1)}') | $t2 | $(awk -v a="$t2" -v b="$tb2" 'BEGIN{printf "%+.0f %%", 100 * (a / b - 1)}') | $mb |"
+      echo "| $s | $ne | $(field "$f" target_elements model=) | $(awk -v a="$ne" -v b="$mb" 'BEGIN{printf "%.0f", a * b / 1e6}') | $(field "$f" steps threads=1) | $g1 | $g2 | $(awk -v a="$g1" -v b="$g2" 'BEGIN{printf "%.2f", a / b}') | $t1 | $(awk -v a="$t1" -v b="$tb1" 'BEGIN{printf "%+.0f %%", 100 * (a / b - 1)}') | $(awk -v a="$t1" -v b="$tz1" 'BEGIN{printf "%+.0f %%", 100 * (a / b - 1)}') | $t2 | $(awk -v a="$t2" -v b="$tb2" 'BEGIN{printf "%+.0f %%", 100 * (a / b - 1)}') | $mb |"
     done
   fi
   echo
