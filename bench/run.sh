@@ -82,7 +82,7 @@ RUNS=("plain-1080 plain-1080 $STEPS 100" "$LATE plain-1080 $STEPS 100" "frc3-108
 # Sweep: the plain-1080 geometry with every element size scaled by s (tets ~ 1 / s^3). Each
 # mesh is timed over steps of about the same total work (~16 M element-steps, at least 20).
 # The issue's four sizes (15 k, 60 k, 240 k, 1 M: s = 1, 0.63, 0.397, 0.25) and two more, 1.26 and
-# 0.8 (16 and 65 MB of arrays), on either side of where the last-level cache ends (32 MB here).
+# 0.8 (16 and 62 MB of arrays), on either side of where the last-level cache ends (32 MB here).
 SWEEP_SCALES=(1.26 1 0.8 0.63 0.397 0.25)
 SWEEP_BASE=1  # the 15 k mesh the issue's "within 20 %" compares with
 SWEEP_BEYOND=0.63  # the smallest mesh of the issue's sizes whose arrays are well beyond the cache (128 MB)
@@ -124,7 +124,7 @@ done
   echo "load1=$(cut -d' ' -f1-3 /proc/loadavg)"
   echo "repeat=$REPEAT"
 } >"$OUT/run.txt"
-fi
+fi  # RENDER = 0: the timed rounds
 rfield() { sed -n "s/^$1=//p" "$OUT/run.txt" | head -1; }
 REPEAT=$(rfield repeat)
 # Each model's bench.txt: its header lines, then per thread count the fastest round's line.
