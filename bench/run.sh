@@ -30,12 +30,15 @@ cmake --build "$BUILD" -j2 --target cdem-mesh cdem-build cdem-fibers cdem-run cd
 RENDER=${BENCH_RENDER:-0}
 if [ "$RENDER" != 0 ]; then
   [ -f "$OUT/machine.txt" ] && [ -f "$OUT/run.txt" ] || { echo "run.sh: no earlier run in $OUT to render" >&2; exit 1; }
-  MACHINE=$(cat "$OUT/machine.txt")
 else
-  MACHINE=$("$BIN/cdem-machine" --repeat 5 --mountain)
-  echo "$MACHINE" >"$OUT/machine.txt"
+  "$BIN/cdem-machine" --repeat 5 --mountain >"$OUT/machine.txt"
 fi
-mfield() { echo "$MACHINE" | sed -n "s/^$1=//p" | head -1; }
+# kv FILE KEY: the value of the KEY=VALUE line (machine.txt: the machine's figures; run.txt: what
+# the header reports of the run, written after the rounds).
+kv() { sed -n "s/^$2=//p" "$1" | head -1; }
+# pct A B: A against B in per cent, signed; ratio A B: A / B.
+pct() { awk -v a="$1" -v b="$2" 'BEGIN{printf "%+.0f %%", 100 * (a / b - 1)}'; }
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN{printf "%.2f", a / b}'; }
 
 # model NAME CASE [extra cdem-mesh options]: mesh (+ fibres) and model under $OUT/NAME.
 model() {
@@ -125,8 +128,7 @@ done
   echo "repeat=$REPEAT"
 } >"$OUT/run.txt"
 fi  # RENDER = 0: the timed rounds
-rfield() { sed -n "s/^$1=//p" "$OUT/run.txt" | head -1; }
-REPEAT=$(rfield repeat)
+REPEAT=$(kv "$OUT/run.txt" repeat)
 # Each model's bench.txt: its header lines, then per thread count the fastest round's line.
 for run in "${RUNS[@]}"; do
   read -r name _ _ _ <<<"$run"
@@ -148,11 +150,11 @@ done
   echo "on this shared host: \`bash bench/ab.sh BENCH_A BENCH_B\` (paired runs, one per core); deterministic"
   echo "counts (instructions, cache misses, mispredicted branches by function): \`bash bench/counts.sh BENCH\`."
   echo "Machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores available,"
-  echo "$(free -g | awk '/Mem:/{print $2}') GB RAM; $(c++ --version | head -1); $(rfield date)."
+  echo "$(free -g | awk '/Mem:/{print $2}') GB RAM; $(c++ --version | head -1); $(kv "$OUT/run.txt" date)."
   echo "The cores (cdem-machine, before the runs): a cache line's round trip between CPU 0 and CPU 1"
-  echo "$(mfield round_trip_ns_cpu0_cpu1) ns; memory triad $(mfield triad_gbs_threads_1) GB/s on 1 thread, $(mfield triad_gbs_threads_2) GB/s on 2."
+  echo "$(kv "$OUT/machine.txt" round_trip_ns_cpu0_cpu1) ns; memory triad $(kv "$OUT/machine.txt" triad_gbs_threads_1) GB/s on 1 thread, $(kv "$OUT/machine.txt" triad_gbs_threads_2) GB/s on 2."
   echo "The triad on 1 thread by footprint (its 3 arrays; cdem-machine --mountain):"
-  echo "$(echo "$MACHINE" | sed -n 's/^triad_gbs_threads_1_footprint_mb_\([0-9]*\)=\(.*\)/\1 MB \2/p' | paste -sd, | sed 's/,/, /g') GB/s."
+  echo "$(sed -n 's/^triad_gbs_threads_1_footprint_mb_\([0-9]*\)=\(.*\)/\1 MB \2/p' "$OUT/machine.txt" | paste -sd, | sed 's/,/, /g') GB/s."
   echo "(Session 15's host: 564 ns, 35 and 60 GB/s. The round trip is what a thread waits for a line the"
   echo "other core wrote, docs/model.md \"Threads\"; the 2-thread triad is the memory bandwidth the large"
   echo "meshes' 2-thread runs share. The host's vCPUs are not always the same hardware.)"
@@ -167,7 +169,7 @@ done
   echo "Environment: GLIBC_TUNABLES=$GLIBC_TUNABLES (malloc's large blocks on transparent huge pages, as Makefile.cases runs the cases)."
   echo "\"total per target tet\": the same wall time per step of a concrete element (the rigid projectile's"
   echo "tets are never stepped)."
-  echo "Load average (1, 5, 15 min) before the runs: $(rfield load0); after: $(rfield load1)"
+  echo "Load average (1, 5, 15 min) before the runs: $(kv "$OUT/run.txt" load0); after: $(kv "$OUT/run.txt" load1)"
   echo "(above 1, other processes shared the cores: 2-thread figures are then not meaningful)."
   echo
   echo "## plain-1080, frc3-1080 and frc2-970 at the paper's mesh"
@@ -185,7 +187,7 @@ done
     for th in 1 2; do
       l="threads=$th "
       g=$(field "$f" grind_ns "$l")
-      sp=$(awk -v a="$t1" -v b="$g" 'BEGIN{printf "%.2f", a / b}')
+      sp=$(ratio "$t1" "$g")
       fn=$(field "$f" fibre_ns_per_node "$l"); fn=${fn:--}
       echo "| $name | $ne | $th | $g | $(field "$f" elements "$l") | $(field "$f" springs "$l") | $(field "$f" fibres "$l") | $(field "$f" contact "$l") | $(field "$f" integration "$l") | $(field "$f" output "$l") | $sp | $fn | $(field "$f" target_grind_ns "$l") |"
     done
@@ -221,7 +223,7 @@ done
       g1=$(field "$f" grind_ns threads=1); g2=$(field "$f" grind_ns threads=2)
       t1=$(field "$f" target_grind_ns threads=1); t2=$(field "$f" target_grind_ns threads=2)
       ne=$(field "$f" elements model=); mb=$(field "$f" total memory_bytes)
-      echo "| $s | $ne | $(field "$f" target_elements model=) | $(awk -v a="$ne" -v b="$mb" 'BEGIN{printf "%.0f", a * b / 1e6}') | $(field "$f" steps threads=1) | $g1 | $g2 | $(awk -v a="$g1" -v b="$g2" 'BEGIN{printf "%.2f", a / b}') | $t1 | $(awk -v a="$t1" -v b="$tb1" 'BEGIN{printf "%+.0f %%", 100 * (a / b - 1)}') | $(awk -v a="$t1" -v b="$tz1" 'BEGIN{printf "%+.0f %%", 100 * (a / b - 1)}') | $t2 | $(awk -v a="$t2" -v b="$tb2" 'BEGIN{printf "%+.0f %%", 100 * (a / b - 1)}') | $mb |"
+      echo "| $s | $ne | $(field "$f" target_elements model=) | $(awk -v a="$ne" -v b="$mb" 'BEGIN{printf "%.0f", a * b / 1e6}') | $(field "$f" steps threads=1) | $g1 | $g2 | $(ratio "$g1" "$g2") | $t1 | $(pct "$t1" "$tb1") | $(pct "$t1" "$tz1") | $t2 | $(pct "$t2" "$tb2") | $mb |"
     done
   fi
   echo
