@@ -10,3 +10,9 @@ add_executable(cdem-machine cdem-machine.cpp)
 target_link_libraries(cdem-machine PRIVATE cdem Threads::Threads)
 target_compile_options(cdem-machine PRIVATE -Wall -Wextra)
 set_target_properties(cdem-machine PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# cdem-reuse: how much reuse across steps a model's mesh allows within a cache (counts, no timing;
+# the evidence for the large meshes' gap in bench/changes.md, session 19).
+add_executable(cdem-reuse cdem-reuse.cpp)
+target_link_libraries(cdem-reuse PRIVATE cdem)
+target_compile_options(cdem-reuse PRIVATE -Wall -Wextra)
+set_target_properties(cdem-reuse PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

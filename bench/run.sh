@@ -24,7 +24,7 @@ BIN=$BUILD/bin
 mkdir -p "$OUT" results
 
 cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DCDEM_BUILD_BENCH=ON >/dev/null
-cmake --build "$BUILD" -j2 --target cdem-mesh cdem-build cdem-fibers cdem-run cdem-bench cdem-machine >/dev/null
+cmake --build "$BUILD" -j2 --target cdem-mesh cdem-build cdem-fibers cdem-run cdem-bench cdem-machine cdem-reuse >/dev/null
 # The cores' cache-line round trip and the memory bandwidth (bench/cdem-machine.cpp): what the
 # 2-thread figures ran on.
 RENDER=${BENCH_RENDER:-0}
@@ -89,6 +89,10 @@ RUNS=("plain-1080 plain-1080 $STEPS 100" "$LATE plain-1080 $STEPS 100" "frc3-108
 SWEEP_SCALES=(1.26 1 0.8 0.63 0.397 0.25)
 SWEEP_BASE=1  # the 15 k mesh the issue's "within 20 %" compares with
 SWEEP_BEYOND=0.63  # the smallest mesh of the issue's sizes whose arrays are well beyond the cache (128 MB)
+# cdem-reuse's cache (one core's last level: cdem-machine --mountain's triad falls past 24-32 MB here)
+# and contact zone (the projectile's 5 mm radius and a millimetre, along its path).
+REUSE_CACHE_MB=32
+REUSE_CONTACT_R=0.006
 if [ "$SWEEP" != 0 ]; then
   for s in "${SWEEP_SCALES[@]}"; do
     name=sweep-$s
@@ -224,6 +228,37 @@ done
       t1=$(field "$f" target_grind_ns threads=1); t2=$(field "$f" target_grind_ns threads=2)
       ne=$(field "$f" elements model=); mb=$(field "$f" total memory_bytes)
       echo "| $s | $ne | $(field "$f" target_elements model=) | $(awk -v a="$ne" -v b="$mb" 'BEGIN{printf "%.0f", a * b / 1e6}') | $(field "$f" steps threads=1) | $g1 | $g2 | $(ratio "$g1" "$g2") | $t1 | $(pct "$t1" "$tb1") | $(pct "$t1" "$tz1") | $t2 | $(pct "$t2" "$tb2") | $mb |"
+    done
+    echo
+    echo "## Reuse across steps: what each mesh allows within one core's cache (cdem-reuse, counts)"
+    echo
+    echo "Only running several steps on a part of the mesh while it is in the cache can take a mesh beyond"
+    echo "the cache back towards the 15 k mesh's cost (bench/changes.md, sessions 18-19). An element's state at"
+    echo "step n depends on its face neighbours' at n - 1, so T steps need T layers of neighbours."
+    echo "cdem-reuse counts, on each mesh's face graph, with $REUSE_CACHE_MB MB of cache and each mesh's bytes per target tet:"
+    echo "- \"wavefront\": breadth-first levels from the impact point, run as a pipeline (level l at step n with"
+    echo "  level l - 2 at step n + 1: exact); T = 2 keeps 5 levels live. \"with contact\": level 0 is the"
+    echo "  contact zone (every element with a node within ${REUSE_CONTACT_R} m of the axis along the path), which must step"
+    echo "  in lockstep with the rigid projectile;"
+    echo "- \"best\": the cheapest schedule that fits (the plain step, the wavefront with contact, or overlapped tiles of"
+    echo "  256-65 536 tets that compute a T-layer halo redundantly, T = 2-8), by the estimate"
+    echo "  r A + (B - A) phi / T (A: the 15 k mesh's cost on 1 thread, B: this mesh's; r: the redundant work;"
+    echo "  phi: a tile's footprint over its own tets). Optimistic: no copies, no synchronisation, and the"
+    echo "  tiles' estimate leaves the contact out."
+    echo
+    echo "| s | target tets | levels | largest level MB | wavefront T=2 window MB | with contact | best schedule (1 thread) | estimate ns/target-tet-step | vs 15 k |"
+    echo "|---|---|---|---|---|---|---|---|---|"
+    for s in "${SWEEP_SCALES[@]}"; do
+      f=$OUT/sweep-$s/bench.txt
+      ne=$(field "$f" elements model=); nt=$(field "$f" target_elements model=); mb=$(field "$f" total memory_bytes)
+      eb=$(awk -v a="$ne" -v b="$mb" -v t="$nt" 'BEGIN{printf "%.0f", a * b / t}')
+      t1=$(field "$f" target_grind_ns threads=1)
+      ru=$OUT/sweep-$s/reuse.txt; rc=$OUT/sweep-$s/reuse-contact.txt
+      "$BIN/cdem-reuse" "$OUT/sweep-$s/model.h5" --cache-mb "$REUSE_CACHE_MB" --element-bytes "$eb" --max-steps 2 >"$ru"
+      "$BIN/cdem-reuse" "$OUT/sweep-$s/model.h5" --cache-mb "$REUSE_CACHE_MB" --element-bytes "$eb" \
+        --contact-radius "$REUSE_CONTACT_R" --in-cache-ns "$tb1" --streaming-ns "$t1" >"$rc"
+      best=$(kv "$rc" best_estimate_ns)
+      echo "| $s | $nt | $(kv "$ru" levels) | $(kv "$ru" level_mb_max) | $(field "$ru" wavefront_T2_window_mb_max wavefront_T2) | $(field "$rc" wavefront_T2_window_mb_max wavefront_T2) | $(kv "$rc" best_schedule) | $best | $(pct "$best" "$tb1") |"
     done
   fi
   echo
