@@ -16,7 +16,6 @@
 //     halo computed redundantly (so tiles need not wait for each other). The redundant work
 //     factor r = (sum over the T steps of the region still needed) / (T M) and the tile's footprint
 //     (tile + halo) are printed. With r above 1.2 the extra arithmetic alone exceeds the target.
-//
 //  3. Split tiles (no redundant work). The same runs of M elements run T steps on what they can
 //     alone (the "mountain": at step s, the elements more than s layers inside the tile), then
 //     the rest (the "valleys" along the tiles' boundaries) is finished step by step. The share of
@@ -33,7 +32,6 @@
 // rigid body each step) and erosion. bench/changes.md (session 19) has the sweep's numbers.
 // MB here are 2^20 bytes, as cdem-machine's.
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -180,7 +178,8 @@ std::vector<std::int64_t> valley_counts(const FaceGraph& g, std::int64_t M, int 
 int main(int argc, char** argv) {
   const cdem::ToolInfo info{"cdem-reuse",
                             "how much reuse across steps a model's mesh allows within a cache (counts, no timing)",
-                            "cdem-reuse out/bench/sweep-0.25/model.h5 --cache-mb 32 --element-bytes 2338"};
+                            "cdem-reuse out/bench/sweep-0.25/model.h5 --cache-mb 32 --element-bytes 2338 --contact-radius 0.006 "
+                            "--in-cache-ns 71.8 --streaming-ns 126.9"};
   CLI::App app;
   cdem::setup_app(app, info);
   std::string path;
