@@ -70,11 +70,17 @@ FaceGraph face_graph(const cdem::Model& m) {
   return g;
 }
 
+/// The target's top face, z of its highest node: where the projectile enters.
+double top_z(const cdem::Model& m) {
+  double ztop = -1e300;
+  for (std::size_t i = 0; i < m.num_concrete_nodes; ++i) ztop = std::max(ztop, m.x0[3 * i + 2]);
+  return ztop;
+}
+
 /// The concrete element whose centroid is nearest the impact point (the axis at the top face).
 std::int32_t impact_element(const cdem::Model& m) {
   const std::size_t ne = m.num_concrete_elems;
-  double ztop = -1e300;
-  for (std::size_t i = 0; i < m.num_concrete_nodes; ++i) ztop = std::max(ztop, m.x0[3 * i + 2]);
+  const double ztop = top_z(m);
   std::int32_t best = 0;
   double bd = 1e300;
   for (std::size_t e = 0; e < ne; ++e) {
@@ -90,8 +96,7 @@ std::int32_t impact_element(const cdem::Model& m) {
 /// The contact zone: the concrete elements with a node within radius of the axis and at most depth
 /// below the top face (the projectile's path), which must step in lockstep with the rigid body.
 std::vector<std::int32_t> contact_zone(const cdem::Model& m, double radius, double depth) {
-  double ztop = -1e300;
-  for (std::size_t i = 0; i < m.num_concrete_nodes; ++i) ztop = std::max(ztop, m.x0[3 * i + 2]);
+  const double ztop = top_z(m);
   std::vector<std::int32_t> zone;
   for (std::size_t e = 0; e < m.num_concrete_elems; ++e)
     for (int k = 0; k < 4; ++k) {
@@ -259,8 +264,9 @@ int main(int argc, char** argv) {
       std::printf("wavefront_T%d_window_tets_max=%lld wavefront_T%d_window_mb_max=%.1f wavefront_T%d_fits=%d\n", T,
                   static_cast<long long>(best), T, best * mb_per_elem, T, fit ? 1 : 0);
       if (fit && estimate) {
-        std::printf("wavefront_T%d_est_ns=%.1f\n", T, in_cache_ns + (streaming_ns - in_cache_ns) / T);
-        consider(in_cache_ns + (streaming_ns - in_cache_ns) / T, "wavefront T=" + std::to_string(T));
+        const double est = in_cache_ns + (streaming_ns - in_cache_ns) / T;
+        std::printf("wavefront_T%d_est_ns=%.1f\n", T, est);
+        consider(est, "wavefront T=" + std::to_string(T));
       }
     }
 
@@ -291,16 +297,15 @@ int main(int argc, char** argv) {
       }
       for (int T = 1; T <= max_steps; T *= 2) {
         const double r = work[T] / nsample, phi = foot[T] / nsample / (M * mb_per_elem);
+        const double est = r * in_cache_ns + (streaming_ns - in_cache_ns) * phi / T;
+        // The estimate only where every sampled tile fits (it assumes the tile stays in the cache).
+        const bool fit = fits[T] == nsample;
         std::printf("tile_tets=%lld steps=%d r=%.3f footprint_mb=%.1f footprint_mb_max=%.1f fits=%.2f", static_cast<long long>(M),
                     T, r, foot[T] / nsample, foot_max[T], fits[T] / nsample);
-        // The estimate only where every sampled tile fits (it assumes the tile stays in the cache).
-        if (estimate && fits[T] == nsample)
-          std::printf(" est_ns=%.1f", r * in_cache_ns + (streaming_ns - in_cache_ns) * phi / T);
+        if (estimate && fit) std::printf(" est_ns=%.1f", est);
         std::printf("\n");
-        // Only where every sampled tile fits, and T > 1 (T = 1 is the plain step with extra reads).
-        if (T > 1 && fits[T] == nsample)
-          consider(r * in_cache_ns + (streaming_ns - in_cache_ns) * phi / T,
-                   "overlapped tiles of " + std::to_string(M) + " tets, T=" + std::to_string(T));
+        // T = 1 is the plain step with extra reads.
+        if (T > 1 && fit) consider(est, "overlapped tiles of " + std::to_string(M) + " tets, T=" + std::to_string(T));
       }
     }
 
