@@ -1,5 +1,7 @@
 #include "contact/projectile_contact.hpp"
 
+#include "contact/coulomb.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -58,19 +60,6 @@ inline double closest_point_weights(const double* p, const double* a, const doub
     d += q * q;
   }
   return d;
-}
-
-// Coulomb friction of a contact spring (faceted and ogive contact): the tangential force fs
-// carried between steps follows the face (its normal part dropped), grows by k times the
-// tangential slip of this step, and is capped at cap = mu F_n. Returns the work of the slip.
-inline double coulomb_friction(double fs[3], const double n[3], const double vr[3], double vn,
-                               double k, double dt, double cap) {
-  const double fsn = fs[0] * n[0] + fs[1] * n[1] + fs[2] * n[2];
-  for (int i = 0; i < 3; ++i) fs[i] += -fsn * n[i] - k * (vr[i] - vn * n[i]) * dt;
-  const double mag = std::sqrt(fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]);
-  if (mag <= cap) return 0.0;
-  for (int i = 0; i < 3; ++i) fs[i] *= cap / mag;
-  return cap * (mag - cap) / k;
 }
 
 }  // namespace
@@ -402,6 +391,7 @@ double ProjectileContact::apply_ogive(const double* x0, const double* u, const d
       f[3 * node + i] += F[i];
       R[i] += F[i];
     }
+
     energy += 0.5 * k * pen * pen;
     max_pen = std::max(max_pen, pen);
     ++active;

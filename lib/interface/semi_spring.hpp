@@ -30,8 +30,9 @@ struct SpringConsts {
   double tan_phi;      ///< friction of the interface
   double beta;         ///< stiffness damping (Eq. 18): viscous force beta k (relative velocity)
   bool breakable;
-  double lost = 1e300;      ///< closing beyond this separates a broken pair for good, m
-  double lost_far = 1e300;  ///< relative displacement beyond this separates it for good, m      ///< false: Eq. 16 never applies (as T = C = +infinity)
+  /// A broken pair that is open and has moved apart by more than this is separated from its
+  /// partner (broken = 2), m; the block contact then takes it over.
+  double lost_far = 1e300;
 };
 
 struct SpringWork {
@@ -42,8 +43,8 @@ struct SpringWork {
 /// Advances one node pair by the relative displacement increment du = (u_b - u_a) increment,
 /// with n the current unit normal from a to b. State: fn (compression positive), fs (shear force
 /// on b, a vector in the face plane), dn (normal deformation, opening positive), ds (tangential
-/// deformation vector), broken (0 intact, 1 broken, 2 broken and separated from its partner). Writes the total force on node b into
-/// force (a gets -force).
+/// deformation vector), broken (0 intact, 1 broken, 2 broken and separated from its partner).
+/// Writes the total force on node b into force (a gets -force).
 ///
 /// Sign of Eq. 15: F(t + dt) = F(t) - K dd, so an opening increment lowers the compression.
 /// Eq. 16 (1): the pair breaks in tension when -F_n >= T A (fn = fs = 0 on that step); (2): it
@@ -94,10 +95,11 @@ CDEM_SPRING_INLINE SpringWork semi_spring_step(const SpringConsts& c, const doub
     }
   } else {
     // A crack surface: compression only, Coulomb friction, no cohesion or tension. The pairing
-    // of its nodes holds while the two faces stay close: once the pair has closed beyond the
-    // contact tolerance or moved apart by more than `lost` (a fraction of the face size), the
-    // partners no longer face each other and the pair is separated for good (broken = 2).
-    if (broken == 1 && (dn < -c.lost || dn * dn + ds[0] * ds[0] + ds[1] * ds[1] + ds[2] * ds[2] > c.lost_far * c.lost_far))
+    // of its nodes holds while the partners face each other. Once the pair is open and has moved
+    // apart by more than lost_far (a fraction of the face size), it is separated (broken = 2)
+    // and the block contact (contact/block_contact.hpp) takes its node over: from zero force,
+    // since an open pair carries none. A closed pair stays paired however deep it is pressed.
+    if (broken == 1 && dn >= 0 && dn * dn + ds[0] * ds[0] + ds[1] * ds[1] + ds[2] * ds[2] > c.lost_far * c.lost_far)
       broken = 2;
     if (broken == 1 && dn < 0) {
       fn = -c.kn * dn;

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -19,12 +20,12 @@ namespace cdem {
 
 namespace {
 
-constexpr int kCols = 20;
+constexpr int kCols = 22;
 const char* kColumns =
     "t,depth,velocity,kinetic,elastic,spring,contact,plastic,damping,interface,friction,"
     "energy_error,broken_springs,crack_faces,eroded,contacts,max_penetration,"
-    "fibers_pulled_out,fiber_segments_broken,fibers_released";
-const char* kUnits = "s,m,m/s,J,J,J,J,J,J,J,J,1,1,1,1,1,m,1,1,1";
+    "fibers_pulled_out,fiber_segments_broken,fibers_released,block_contacts,block_max_penetration";
+const char* kUnits = "s,m,m/s,J,J,J,J,J,J,J,J,1,1,1,1,1,m,1,1,1,1,m";
 
 struct Recorder {
   std::vector<double> history;      // kCols per row
@@ -50,7 +51,9 @@ void record_row(const Solver& s, Recorder& r) {
                              static_cast<double>(s.contact().active()), s.contact().max_penetration(),
                              static_cast<double>(s.fibers().pulled_out()),
                              static_cast<double>(s.fibers().broken_segments()),
-                             static_cast<double>(s.fibers().released())};
+                             static_cast<double>(s.fibers().released()),
+                             static_cast<double>(s.block_contact().active()),
+                             s.block_contact().max_penetration()};
   r.history.insert(r.history.end(), row, row + kCols);
 }
 
@@ -91,6 +94,8 @@ void write_state(h5::File& f, const std::string& g, const SolverState& st) {
   f.write(g + "/sym_broken", st.sym_broken);
   f.write(g + "/work", st.work);
   f.write(g + "/contact_fs", st.contact_fs, 3);
+  f.write(g + "/block_keys", st.block_keys);
+  f.write(g + "/block_vals", st.block_vals, 4);
   f.set_attr(g, "step", st.step);
   f.set_attr(g, "time", st.time);
 }
@@ -120,6 +125,11 @@ void read_state(const h5::File& f, const std::string& g, SolverState& st) {
   read_same(f, g + "/sym_broken", st.sym_broken);
   read_same(f, g + "/work", st.work);
   read_same(f, g + "/contact_fs", st.contact_fs);
+  // The block contacts: as many as were active at the checkpoint.
+  st.block_keys = f.read<std::int64_t>(g + "/block_keys");
+  st.block_vals = f.read<double>(g + "/block_vals");
+  if (st.block_vals.size() != 4 * st.block_keys.size() || !std::is_sorted(st.block_keys.begin(), st.block_keys.end()))
+    throw InputError(f.path() + ": checkpoint's block contacts are not a sorted table of 4 values each");
   st.step = f.attr_int(g, "step");
   st.time = f.attr_double(g, "time");
 }
@@ -217,6 +227,7 @@ void write_run(const std::string& path, const Model& model, const Solver& s, con
   f.set_attr("/summary", "grind_ns_per_element_step", sum.grind_ns);
   f.set_attr("/summary", "grind_phases_ns", sum.phases);
   f.set_attr("/summary", "scalar_paths_per_step", sum.scalar_paths);
+  f.set_attr("/summary", "block_contact", sum.block_contact);
   f.set_attr("/summary", "threads", static_cast<std::int64_t>(omp_get_max_threads()));
   f.set_attr("/summary", "beta", p.beta);
   f.set_attr("/summary", "erosion_strain", p.erosion_strain);
@@ -355,6 +366,17 @@ RunSummary run_model(const Model& model, const RunParams& params, const std::str
                   ns > 0 ? static_cast<double>(solver.scalar_counts()[0]) / ns : 0.0,
                   ns > 0 ? static_cast<double>(solver.scalar_counts()[1]) / ns : 0.0);
     sum.scalar_paths = buf;
+  }
+  {
+    const BlockContact::Stats bs = solver.block_contact().stats();
+    char buf[384];
+    std::snprintf(buf, sizeof buf,
+                  "builds=%lld mean_list=%.0f (list %.0f corners %.0f particles %.0f) max_active=%lld "
+                  "max_penetration_m=%.3e search_s=%.2f (builds %.2f) narrow_s=%.2f forces_s=%.2f",
+                  static_cast<long long>(bs.builds), bs.mean_list, bs.mean_verlet, bs.mean_corner, bs.mean_particle,
+                  static_cast<long long>(bs.max_active), bs.max_pen, bs.build_s, bs.full_build_s, bs.narrow_s,
+                  bs.forces_s);
+    sum.block_contact = buf;
   }
   sum.broken_springs = solver.broken_springs();
   sum.crack_faces = solver.crack_faces();

@@ -22,6 +22,9 @@ struct RunParams {
   /// Stiffness damping of the contact springs, s; < 0: beta / contact_factor, i.e. beta times
   /// the element stiffness the penalty is inherited from (as the semi-springs: beta / spring factor).
   double contact_beta = -1.0;
+  /// Contact between the concrete blocks' real surfaces (contact/block_contact.hpp): fragments and
+  /// eroded particles meet the faces of the other blocks. false: only the semi-springs' partners.
+  bool block_contact = true;
   /// Target surface of the projectile contact: "faceted" (the mesh's faces), "ogive" (the exact
   /// body of a rigid projectile the mesher generated), "auto" (ogive where it applies).
   std::string contact_surface = "auto";

@@ -69,7 +69,7 @@ inline
 #endif
 std::int64_t springs_lanes(
     int np, const double* __restrict nrm, const double* __restrict du, const double* __restrict kc,
-    std::int64_t kcs, const double* __restrict brk, double tan_phi, double a_damp, bool breakable, double lost,
+    std::int64_t kcs, const double* __restrict brk, double tan_phi, double a_damp, bool breakable,
     double* __restrict fn_, double* __restrict fsx,
     double* __restrict fsy, double* __restrict fsz, double* __restrict dn_, double* __restrict dsx,
     double* __restrict dsy, double* __restrict dsz, double* __restrict slow, double* __restrict fo,
@@ -102,7 +102,7 @@ std::int64_t springs_lanes(
     // adds the increment to its deformation and zeroes its forces (a closed one is for it).
     const double dn0 = dn_[p], e0 = dsx[p], e1 = dsy[p], e2 = dsz[p];
     const double dnn = dn0 + ddn, e0n = e0 + d0, e1n = e1 + d1, e2n = e2 + d2;
-    const bool lost_now = (br == 1.0) & ((dnn < -lost) | (dnn * dnn + e0n * e0n + e1n * e1n + e2n * e2n > lost_far * lost_far));
+    const bool lost_now = (br == 1.0) & (dnn >= 0) & (dnn * dnn + e0n * e0n + e1n * e1n + e2n * e2n > lost_far * lost_far);
     // A closed crack (broken, still paired, dn < 0) is a real surface in contact: the normal
     // penalty kn (-dn) and Coulomb friction, the shear force scaled back to tan phi F_n where it
     // slips (semi_spring_step's branch, in its operations; sqrt and division are exact in
@@ -152,12 +152,12 @@ std::int64_t springs_lanes(
 /// plain-1080, 72 % of the pairs broken, 0.95 of the AVX2 clone's step time on 1 thread and 0.96 on 2
 /// (bench/changes.md, session 17); at the intact start it was no faster (session 15). Any other pair
 /// (an intact one breaking or slipping) is flagged in slow[] (1.0) with its state
-/// left untouched, for semi_spring_step itself; an open pair that must now be separated for
-/// good is flagged 2.0 (the caller sets its broken flag); returns how many are flagged (the caller
+/// left untouched, for semi_spring_step itself; an open pair that must now be separated from
+/// its partner (the block contact takes it over) is flagged 2.0 (the caller sets its broken flag); returns how many are flagged (the caller
 /// skips its scan of a block with none). nrm, du: 3 planes of kB (x, y, z of each pair); kc: the
 /// pairs' constants (Solver::pair_const_ from the block's first pair), 5 planes kcs apart, kn,
 /// ks, T A, C A and the separation distance lost_far; brk: the broken
-/// flag (0, 1, 2) as a double; lost: the closing beyond which a broken pair separates (SpringConsts);
+/// flag (0, 1, 2) as a double;
 /// fn, fs (x, y, z planes), dn, ds (x, y, z): the pairs' state (SolverState); fo (x, y, z per
 /// pair): the force on b, out (only for pairs not flagged 1); w: the spring and damping work of the pairs
 /// done here, added; any_paired_broken: some pair of the block has flag 1 (only then can one be a
@@ -170,7 +170,7 @@ std::int64_t springs_lanes(
 /// with AVX2 (a byte array in it would make GCC take 32 pairs at once and spill).
 __attribute__((target_clones("avx512f", "avx2", "default"))) std::int64_t springs_intact(
     int np, const double* __restrict nrm, const double* __restrict du, const double* __restrict kc,
-    std::int64_t kcs, const double* __restrict brk, double tan_phi, double a_damp, bool breakable, double lost,
+    std::int64_t kcs, const double* __restrict brk, double tan_phi, double a_damp, bool breakable,
     double* __restrict fn_, double* __restrict fsx,
     double* __restrict fsy, double* __restrict fsz, double* __restrict dn_, double* __restrict dsx,
     double* __restrict dsy, double* __restrict dsz, double* __restrict slow, double* __restrict fo,
@@ -180,12 +180,12 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) std::int64_t spring
   double wsb[kB], wdb[kB];
   const std::int64_t nslow =
       any_paired_broken
-          ? springs_lanes<true, true>(np, nrm, du, kc, kcs, brk, tan_phi, a_damp, breakable, lost, fn_, fsx, fsy, fsz,
+          ? springs_lanes<true, true>(np, nrm, du, kc, kcs, brk, tan_phi, a_damp, breakable, fn_, fsx, fsy, fsz,
                                       dn_, dsx, dsy, dsz, slow, fo, wsb, wdb)
       : any_broken
-          ? springs_lanes<false, true>(np, nrm, du, kc, kcs, brk, tan_phi, a_damp, breakable, lost, fn_, fsx, fsy, fsz,
+          ? springs_lanes<false, true>(np, nrm, du, kc, kcs, brk, tan_phi, a_damp, breakable, fn_, fsx, fsy, fsz,
                                        dn_, dsx, dsy, dsz, slow, fo, wsb, wdb)
-          : springs_lanes<false, false>(np, nrm, du, kc, kcs, brk, tan_phi, a_damp, breakable, lost, fn_, fsx, fsy,
+          : springs_lanes<false, false>(np, nrm, du, kc, kcs, brk, tan_phi, a_damp, breakable, fn_, fsx, fsy,
                                         fsz, dn_, dsx, dsy, dsz, slow, fo, wsb, wdb);
   // The work terms in 4 partial sums (lane p mod 4), combined at the end. One chain in the pairs'
   // order, 384 dependent adds a block, was 10 % of this kernel's time (perf, session 8). The sum
@@ -221,11 +221,13 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) std::int64_t spring
 /// instructions per element-step on plain-1080 (counts.sh).
 __attribute__((target_clones("avx2", "default"))) int integrate_dofs(
     std::int64_t n, const double* __restrict im, const double* __restrict f, double dt, double alpha,
-    double* __restrict v, double* __restrict u, double* __restrict vmax) {
+    const std::int64_t* __restrict live, double* __restrict v, double* __restrict u, double* __restrict vmax,
+    double* __restrict vmax_live) {
   // The largest |v| as the largest bit pattern of |v| (non-negative doubles order as their bits,
   // and above every finite one come +inf, then the NaNs): an integer max the vectoriser takes,
-  // where a floating-point one (NaN rules) stops it.
-  std::int64_t vm = 0;
+  // where a floating-point one (NaN rules) stops it. The same over the live blocks' degrees of
+  // freedom (live: all ones there, 0 elsewhere), for the block contact's list.
+  std::int64_t vm = 0, vl = 0;
   for (std::int64_t j = 0; j < n; ++j) {
     const double vj = v[j] + (f[j] * im[j] - alpha * v[j]) * dt;
     v[j] = vj;
@@ -234,12 +236,16 @@ __attribute__((target_clones("avx2", "default"))) int integrate_dofs(
     std::memcpy(&b, &vj, sizeof b);
     b &= std::numeric_limits<std::int64_t>::max();  // |vj|
     vm = b > vm ? b : vm;
+    const std::int64_t bl = b & live[j];
+    vl = bl > vl ? bl : vl;
   }
   constexpr std::int64_t kInfBits = 0x7FF0000000000000;  // +inf
   if (vm >= kInfBits) return 1;
-  double a;
+  double a, al;
   std::memcpy(&a, &vm, sizeof a);
+  std::memcpy(&al, &vl, sizeof al);
   *vmax = std::max(*vmax, a);
+  *vmax_live = std::max(*vmax_live, al);
   return 0;
 }
 
@@ -531,6 +537,10 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
       if (fixed) fixed_dofs_.push_back(static_cast<std::int64_t>(3 * i + d));
     }
   f_.assign(3 * nn, 0.0);
+  // The live concrete blocks' degrees of freedom (integrate: drift_live_); the projectile's and,
+  // once eroded, a block's are not.
+  dof_live_.assign(3 * nn, 0);
+  std::fill(dof_live_.begin(), dof_live_.begin() + static_cast<std::ptrdiff_t>(3 * m_.num_concrete_nodes), ~std::int64_t{0});
 
   // Initial element geometry: inverse edge matrices (for the total strain that decides
   // erosion) and volumes.
@@ -719,6 +729,14 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
     }
   s_.work.assign(kWorkCount, 0.0);
   s_.contact_fs.assign(3 * m_.num_concrete_nodes, 0.0);
+  if (p_.block_contact && m_.num_concrete_elems > 0) {
+    BlockContactParams bp;
+    bp.tolerance = p_.contact_tolerance;
+    bp.tan_phi = std::tan(m_.concrete.friction_deg * M_PI / 180.0);
+    bp.beta = p_.beta / m_.params.spring_factor;  // as the semi-springs (spring_forces)
+    bp.spring_factor = m_.params.spring_factor;
+    blocks_.setup(m_, elem_v0_, bp);
+  }
   work_local_.assign(kWorkCount, 0.0);
 
   ke0_ = 0;
@@ -1026,19 +1044,33 @@ void Solver::element_forces() {
 }
 
 void Solver::separate_eroded() {
-  // An eroded element is removed from the force computation: its node pairs with its
-  // neighbours (and the mirror image) are separated for good; its nodes keep their mass and
-  // meet the projectile as free particles.
+  // An eroded element is removed from the force computation; its nodes keep their mass and stay
+  // as particles. Its node pairs with a live neighbour become broken pairs (a crack surface in
+  // contact: compression and friction, no tension or cohesion; a pair pressed together keeps its
+  // force, since a closed pair's fn = kn (-dn) is the intact pair's), so the particles still push
+  // on the faces they were bonded to, and the block contact takes them over where the pairs
+  // separate. Pairs between two eroded elements are separated (particles do not meet particles).
+  const std::size_t nvs = m_.num_vs();
   for (std::size_t e = 0; e < m_.num_concrete_elems; ++e) {
     if (s_.alive[e] || eroded_done_[e]) continue;
     eroded_done_[e] = 1;
+    std::fill(dof_live_.begin() + static_cast<std::ptrdiff_t>(12 * e), dof_live_.begin() + static_cast<std::ptrdiff_t>(12 * e + 12), 0);
     for (std::int32_t q = elem_vs_start_[e]; q < elem_vs_start_[e + 1]; ++q) {
       const std::int32_t code = elem_vs_[q];
       if (code >= 0) {
+        const std::int32_t other = m_.vs_elems[2 * code] == static_cast<std::int32_t>(e) ? m_.vs_elems[2 * code + 1]
+                                                                                        : m_.vs_elems[2 * code];
+        const bool live_partner = s_.alive[other] != 0;
         for (int k = 0; k < 3; ++k) {
-          s_.sp_broken[3 * code + k] = 2;
-          s_.sp_fn[3 * code + k] = 0.0;
-          for (int i = 0; i < 3; ++i) s_.sp_fs[i * 3 * m_.num_vs() + 3 * code + k] = 0.0;
+          const std::size_t p = 3 * static_cast<std::size_t>(code) + k;
+          if (live_partner && s_.sp_broken[p] != 2) {
+            if (s_.sp_broken[p] == 0 && s_.sp_fn[p] < 0) s_.sp_fn[p] = 0.0;  // no tension across a crack
+            s_.sp_broken[p] = 1;
+          } else {
+            s_.sp_broken[p] = 2;
+            s_.sp_fn[p] = 0.0;
+            for (int i = 0; i < 3; ++i) s_.sp_fs[i * 3 * nvs + p] = 0.0;
+          }
         }
       } else {
         // Broken, but still held off the plane by its mirror image (symmetry_forces).
@@ -1061,7 +1093,6 @@ void Solver::spring_forces() {
   const double dt = dt_, beta = p_.beta / m_.params.spring_factor;
   const double tan_phi = std::tan(m_.concrete.friction_deg * M_PI / 180.0);
   const bool breakable = p_.breakable;
-  const double lost_close = p_.contact_tolerance;
   const double* x0 = m_.x0.data();
   const double* u = s_.u.data();
   const double* v = s_.v.data();
@@ -1105,21 +1136,20 @@ void Solver::spring_forces() {
         if (p_.scalar_kernels)
           std::fill(slow, slow + np, 1.0);
         else
-          nslow = springs_intact(np, nrm, dub, pc + p0, npr, brk, tan_phi, a_damp, breakable, lost_close, sfn + p0, sfs + p0,
+          nslow = springs_intact(np, nrm, dub, pc + p0, npr, brk, tan_phi, a_damp, breakable, sfn + p0, sfs + p0,
                          sfs + npr + p0, sfs + 2 * npr + p0, sdn + p0, sds + p0, sds + npr + p0,
                          sds + 2 * npr + p0, slow, pf + 3 * p0, w, any_paired_broken, any_broken);
         // The rest (broken, breaking or slipping pairs) through the full kernel; most blocks have
         // none (away from the impact), and skip the scan.
         for (int q = 0; q < (nslow > 0 ? np : 0); ++q) {
           if (slow[q] == 0.0) continue;
-          if (slow[q] == 2.0) {  // open, and now too far from its partner: separated for good
+          if (slow[q] == 2.0) {  // open, and now too far from its partner: separated (block contact)
             sbr[p0 + q] = 2;
             continue;
           }
           const std::int64_t p = p0 + q;
           const double* c = pc + p;  // its constants, a plane apart
           SpringConsts sc{c[0], c[npr], c[2 * npr], c[3 * npr], tan_phi, beta, breakable};
-          sc.lost = lost_close;
           sc.lost_far = c[4 * npr];
           const double nq[3] = {nrm[q], nrm[q + kB], nrm[q + 2 * kB]};
           const double dq[3] = {dub[q], dub[q + kB], dub[q + 2 * kB]};
@@ -1254,6 +1284,12 @@ void Solver::symmetry_forces() {
 }
 
 void Solver::contact_forces() {
+  if (blocks_.enabled()) {
+    work_local_[kWorkFriction] += blocks_.apply(m_.x0.data(), s_.u.data(), s_.v.data(), s_.sp_broken.data(),
+                                                s_.alive.data(), dt_, drift_, drift_live_, f_.data(), s_.block_keys,
+                                                s_.block_vals);
+    work_local_[kWorkDamp] += blocks_.damping_work();
+  }
   if (contact_.ogive()) {
     work_local_[kWorkFriction] +=
         contact_.apply_ogive(m_.x0.data(), s_.u.data(), s_.v.data(), dt_, f_.data(), s_.contact_fs.data(), drift_);
@@ -1287,23 +1323,28 @@ void Solver::integrate() {
   // clearing, as the roller would on the step.
   for (const std::int64_t j : fixed_dofs_) v[j] = 0.0;
   int nonfinite = 0;
-  double vmax = 0;
+  double vmax = 0, vmax_live = 0;
   // Each thread its own nodes' degrees of freedom (the projectile's: thread 0's).
   const Ownership& own = ownership();
-#pragma omp parallel num_threads(own.nt) reduction(| : nonfinite) reduction(max : vmax)
+  const std::int64_t* live = dof_live_.data();
+#pragma omp parallel num_threads(own.nt) reduction(| : nonfinite) reduction(max : vmax, vmax_live)
   for (int t = omp_get_thread_num(); t < own.nt; t += omp_get_num_threads()) {
     const double c0 = wall_s();
     const std::int64_t j0 = own.dof[t], j1 = own.dof[t + 1];
-    nonfinite |= integrate_dofs(j1 - j0, dof_imass_.data() + j0, f + j0, dt, alpha, v + j0, u + j0, &vmax);
+    nonfinite |= integrate_dofs(j1 - j0, dof_imass_.data() + j0, f + j0, dt, alpha, live + j0, v + j0, u + j0, &vmax,
+                                &vmax_live);
     if (t == 0) {  // the projectile's, which the serial rigid-body motion below reads and writes
       const std::int64_t r0 = own.rest_dof_begin, r1 = own.rest_dof_end;
-      nonfinite |= integrate_dofs(r1 - r0, dof_imass_.data() + r0, f + r0, dt, alpha, v + r0, u + r0, &vmax);
+      nonfinite |= integrate_dofs(r1 - r0, dof_imass_.data() + r0, f + r0, dt, alpha, live + r0, v + r0, u + r0,
+                                  &vmax, &vmax_live);
     }
     busy_[kBalDofs * own.nt + t].s += wall_s() - c0;
   }
   // No node has moved along any axis by more than this since the start (the projectile's nodes
-  // are counted before their rigid-body correction below; they are not contact candidates).
+  // are counted before their rigid-body correction below; they are not contact candidates);
+  // drift_live_: no node of a live concrete block.
   drift_ += vmax * dt;
+  drift_live_ += vmax_live * dt;
   if (nonfinite) {
     std::int64_t bad = nn - 1;  // the last such node, as before
     while (bad > 0 && std::isfinite(u[3 * bad]) && std::isfinite(u[3 * bad + 1]) && std::isfinite(u[3 * bad + 2])) --bad;
@@ -1348,7 +1389,7 @@ Energy Solver::energy() const {
   }
   for (std::size_t p = 0; p < 3 * m_.num_sym(); ++p)
     en.spring += 0.25 * s_.sym_fn[p] * s_.sym_fn[p] / m_.sym_kn[p / 3];  // this quarter's half
-  en.contact = contact_.energy();
+  en.contact = contact_.energy() + blocks_.energy();
   en.plastic = s_.work[kWorkElem] - en.elastic;
   en.damping = s_.work[kWorkDamp];
   en.interface = s_.work[kWorkSpring] - en.spring;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "contact/block_contact.hpp"
 #include "contact/projectile_contact.hpp"
 #include "material/mohr_coulomb.hpp"
 #include "model/model.hpp"
@@ -56,6 +57,10 @@ struct SolverState {
   std::vector<std::uint8_t> sym_broken;///< per symmetry node pair
   std::vector<double> work;            ///< accumulated work terms (see Solver::Work)
   std::vector<double> contact_fs;      ///< 3 per concrete node: contact friction force
+  /// The block contacts (BlockContact::apply): node << 32 | block per contact, ascending, and 4
+  /// values each (the penetration offset, the friction force).
+  std::vector<std::int64_t> block_keys;
+  std::vector<double> block_vals;
 };
 
 class Solver {
@@ -85,6 +90,7 @@ class Solver {
 
   const Model& model() const { return m_; }
   const ProjectileContact& contact() const { return contact_; }
+  const BlockContact& block_contact() const { return blocks_; }
   const FiberCoupling& fibers() const { return fibers_; }
   FiberCoupling& fibers() { return fibers_; }
 
@@ -131,6 +137,8 @@ class Solver {
   std::vector<double> dof_imass_;          ///< 3 per node: 1/m, 0 on a roller's degree of freedom
   std::vector<std::int64_t> fixed_dofs_;   ///< the rollers' degrees of freedom (3 node + axis)
   double drift_ = 0;                       ///< sum over the steps of dt max |v_i|: a bound on any node's travel
+  double drift_live_ = 0;                  ///< the same over the live concrete blocks' nodes (block contact)
+  std::vector<std::int64_t> dof_live_;     ///< 3 per node: all ones on a live concrete block's node, else 0
   std::vector<double> f_;             ///< 3 per node: force of this step
   std::vector<double> elem_dm0inv_;   ///< 9 per element: inverse of the initial edge matrix
   /// 8 per concrete element: the erosion pre-check's 1 / |e0|^2 of its 6 edges and thr, then 0
@@ -174,6 +182,7 @@ class Solver {
   double K_c_, G_c_, K_p_, G_p_;
   MohrCoulomb mc_;
   ProjectileContact contact_;
+  BlockContact blocks_;
   FiberCoupling fibers_;
   std::array<double, kPhaseCount> phase_s_{};
   Ownership own_;  ///< ownership(): the threads' ranges, for own_.nt threads

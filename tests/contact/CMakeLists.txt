@@ -1,2 +1,3 @@
 cdem_test(test_contact_surface test_ogive_distance.cpp test_rigid_ogive.cpp
            test_candidate_list.cpp)
+cdem_test(test_block_contact test_block_contact.cpp)

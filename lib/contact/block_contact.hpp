@@ -1,0 +1,171 @@
+#pragma once
+// Contact between the concrete blocks' real surfaces (Sec. 2.1, Fig. 2b): the discontinuum half of
+// CDEM. Every concrete block node (a spring node, of a live block or an eroded particle) against
+// every real face of any other live block: a node that has crossed a face's plane, by less than
+// the depth limit, with its projection (the interpolation node) inside the face, gets a normal
+// penalty spring along the face normal, Coulomb friction with the concrete's friction angle, no
+// tension and no cohesion, damped as the semi-springs are (Eq. 18). The reaction goes to the
+// face's three nodes by the interpolation weights.
+//
+// Real faces: the free faces of the target, the faces of a virtual surface with a broken pair,
+// and so the faces that erosion exposes (an eroded block's pairs are broken). The faces on the
+// symmetry planes are not (the symmetry springs hold them).
+//
+// Two rules keep the search from acting where the semi-springs do:
+// - a node and the face across its own node pair: while the pair is paired (intact, or broken
+//   and within reach of its partner) the pair's law is their contact (semi_spring.hpp); once the
+//   pair has separated (open and moved apart), this contact takes over, from zero force;
+// - a node and a face with a corner at the node's own mesh vertex (every block has its own copy
+//   of a vertex): while the node is within the corner radius R_v (the search tolerance) of the
+//   face's own copy of that vertex, a penetration of the face there is at most R_v deep and the
+//   node is not tested; beyond R_v it is.
+//
+// Broad phase: a Verlet list of (node, face) candidates over a uniform cell grid, rebuilt when
+// the bound on any node's travel since the build reaches the margin; faces that become real
+// between builds are added to the list at once. The copies of a vertex that all lie within
+// (R_v - margin) / 2 of one another enter the grid as one item, so the many coincident copies
+// of an intact vertex cost one test per face instead of one per copy. The forces do not depend
+// on the list (it holds every pair the narrow phase can accept) and are summed in the order of
+// (node, face): the same bits for any thread count and any list history.
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace cdem {
+
+struct Model;
+
+struct BlockContactParams {
+  double tolerance = 1e-4;   ///< m: the search tolerance (corner radius R_v; depth limit 2 R_v)
+  double tan_phi = 0;        ///< Coulomb friction of the faces (the concrete's friction angle)
+  double beta = 0;           ///< s: stiffness damping of the contact spring (beta / spring factor)
+  double spring_factor = 100;///< the semi-springs' factor (free faces' stiffness)
+};
+
+class BlockContact {
+ public:
+  /// elem_volume: the initial volume of every element (concrete first).
+  void setup(const Model& m, const std::vector<double>& elem_volume, const BlockContactParams& p);
+  bool enabled() const { return !face_nodes_.empty(); }
+
+  /// Adds the contact forces for positions x0 + u and velocities v to f. sp_broken: the node
+  /// pairs' flags (0 intact, 1 broken, 2 separated), alive: per element; drift, drift_live: a
+  /// bound on how far any node, and any node of a live block, has moved along any axis since the
+  /// start (Solver). keys, vals: the
+  /// contacts of the last step, in and out (SolverState): node << 32 | block, ascending, and 4
+  /// values each, the offset (m) and the friction force (N, 3). Returns the friction work;
+  /// damping_work(), energy() after.
+  double apply(const double* x0, const double* u, const double* v, const std::uint8_t* sp_broken,
+               const std::uint8_t* alive, double dt, double drift, double drift_live, double* f,
+               std::vector<std::int64_t>& keys,
+               std::vector<double>& vals);
+
+  double energy() const { return energy_; }
+  double damping_work() const { return damping_work_; }
+  std::int64_t active() const { return active_; }
+  double max_penetration() const { return max_pen_; }
+  std::int64_t list_builds() const { return builds_; }
+  /// Since setup: the list's mean length per step, the most contacts in a step, the deepest
+  /// penetration, and the wall seconds of the builds (and additions) and of the narrow phase.
+  struct Stats {
+    double mean_list = 0, max_pen = 0, build_s = 0, narrow_s = 0, forces_s = 0, full_build_s = 0;
+    double mean_verlet = 0, mean_corner = 0, mean_particle = 0;
+    std::int64_t max_active = 0, builds = 0, steps = 0;
+  };
+  Stats stats() const;
+  std::size_t list_size() const { return list_.size(); }
+  /// Normal stiffness of a face's contact spring and of a node inside a block, N/m.
+  double face_stiffness(std::int64_t face) const { return k_face_[face]; }
+  double block_stiffness(std::int64_t block) const { return k_block_[block]; }
+  /// Face index 4 e + q: the face of element e opposite its local node q; its nodes, outward.
+  const std::int32_t* face_nodes(std::int64_t face) const { return &face_nodes_[3 * face]; }
+
+ private:
+  struct Entry {
+    std::int32_t node, face;
+    std::int32_t corner;  ///< the face's node at the node's own vertex, or -1
+    std::int32_t pair;    ///< the node's pair across this face (3 s + k), or -1
+  };
+  void build(const double* x0, const double* u, const std::uint8_t* sp_broken, const std::uint8_t* alive,
+             double drift_live);
+  void query_face(std::int32_t face, const double* x0, const double* u, double pad);
+  void build_face_grid(const double* x0, const double* u, const std::uint8_t* sp_broken, const std::uint8_t* alive,
+                       double drift_live);
+  void activate_corners(std::int32_t face);
+  bool at_corner(std::int32_t node, std::int32_t face) const;
+  std::int32_t cell_of(const double* lo, const double* hi) const;
+  void face_cells(std::int32_t face, const double* x0, const double* u, double pad, int c0[3], int c1[3]) const;
+  void vertex_pairs(const double* x0, const double* u, double drift);
+  std::int32_t pair_across(std::int32_t node, std::int32_t s) const;
+  /// The unit outward normal of a face at positions x0 + u and the signed distance of p from its
+  /// plane (negative behind it); false for a degenerate face.
+  bool face_plane(const double* x0, const double* u, std::int32_t face, const double* p, double n[3], double& g) const;
+  bool face_real(std::int32_t face, const std::uint8_t* sp_broken, const std::uint8_t* alive) const;
+
+  BlockContactParams p_;
+  std::size_t nce_ = 0, nvs_ = 0;
+  std::vector<std::int32_t> face_nodes_;  ///< 3 per face, outward
+  std::vector<std::int32_t> face_vs_;     ///< per face: its virtual surface, -1 free, -2 symmetry
+  std::vector<std::int32_t> vs_faces_;    ///< 2 per virtual surface: its faces (sides a, b)
+  std::vector<double> k_face_;            ///< per face: normal stiffness, N/m
+  std::vector<double> k_block_;           ///< per block: the contact stiffness of a node in it, N/m
+  double shear_ratio_ = 0;                ///< k_t / k_n = G / (K + 4G/3)
+  std::vector<std::int32_t> node_vertex_;        ///< per concrete node: its mesh vertex
+  std::vector<std::int32_t> vtx_start_, vtx_nodes_;  ///< vertex -> its copies (CSR)
+  std::vector<std::int32_t> node_vs_;     ///< 3 per concrete node: (s << 2 | k) of its pairs, -1
+  double radius_ = 0, margin_ = 0, depth_ = 0;
+
+  // The grid of items (a compact vertex: -1 - vertex; a node: its index), built with the list.
+  double lo_[3] = {0, 0, 0}, cell_ = 1;
+  int dims_[3] = {1, 1, 1};
+  std::vector<std::int32_t> cell_start_, cell_items_, item_cell_;
+  std::vector<std::int32_t> items_;      ///< a vertex (its live copies), or -1 - node (one live copy)
+  std::vector<double> item_box_;         ///< 6 per item: its box at the build
+  // The face grid: the real faces by cell, at the build; the faces that became real since.
+  std::vector<std::int32_t> fcell_start_, fcell_faces_, fcell_fill_, real_faces_, extra_faces_;
+  std::vector<std::int32_t> particles_;  ///< the nodes of eroded blocks
+  std::vector<std::int32_t> new_real_;   ///< this step's new real faces
+  std::vector<std::vector<Entry>> tl_;   ///< per thread: its corner and particle entries of the step
+  std::vector<double> face_box_;         ///< 6 per face: its box at the build (real faces)
+  // Per particle: its faces (from the face grid), the position they were found from, valid.
+  std::vector<std::vector<std::int32_t>> part_faces_;
+  std::vector<double> part_anchor_;
+  std::vector<std::uint8_t> part_valid_;
+  double pmargin_ = 0;                   ///< M_p: the particles' lists' margin
+  double fmargin_ = 0;                   ///< M_f: the face grid's margin
+  double fgrid_drift_ = 0;
+  bool fgrid_valid_ = false;
+  std::vector<std::uint8_t> was_alive_;
+  double vmargin_ = 0;                   ///< M_v: the corner lists' margin
+  double vcheck_drift_ = -1e300;         ///< drift at the corner lists' last check
+  // The corner lists: the vertices with a real face, and per vertex its pairs of copies that are
+  // (nearly) R_v apart, with the copies' positions relative to the first copy when listed.
+  std::vector<std::uint8_t> vtx_active_, vtx_dirty_;
+  std::vector<std::int32_t> active_vertices_;
+  std::vector<double> vtx_rel_;
+  std::vector<std::vector<std::pair<std::int32_t, std::int32_t>>> vtx_pairs_;
+
+  double build_drift_ = 0;
+  bool valid_ = false;
+  std::int64_t builds_ = 0;
+
+  std::vector<Entry> list_;
+  std::vector<std::uint8_t> vs_real_;    ///< per virtual surface: a pair broken (as of the last step)
+  std::vector<std::uint8_t> br_seen_;    ///< the pairs' flags as of the last step
+
+  // Per step: the narrow phase's results per entry, then the active entries in (node, face) order.
+  std::vector<double> hit_;              ///< 7 per entry: g, n (3), w (3)
+  std::vector<std::uint8_t> hit_on_;
+  std::vector<std::int64_t> active_keys_;
+  std::vector<std::int64_t> new_keys_;
+  std::vector<double> new_vals_;
+  double energy_ = 0, damping_work_ = 0, max_pen_ = 0;
+  std::int64_t active_ = 0;
+  double list_sum_ = 0, max_pen_run_ = 0, build_s_ = 0, narrow_s_ = 0, forces_s_ = 0, full_build_s_ = 0;
+  double verlet_sum_ = 0, corner_sum_ = 0, particle_sum_ = 0;
+  std::int64_t steps_ = 0, max_active_run_ = 0;
+
+
+};
+
+}  // namespace cdem
