@@ -145,7 +145,7 @@ void BlockContact::setup(const Model& m, const std::vector<double>& vol, const B
   vtx_active_.assign(nvert, 0);
   vtx_dirty_.assign(nvert, 1);
   vtx_rel_.assign(3 * ncn, 0.0);
-  vtx_pairs_.assign(nvert, {});
+  vtx_entries_.assign(nvert, {});
 
   // The grid: cells of half the median face extent over the target (nodes beyond it fall into
   // the edge cells), at most 2 million.
@@ -181,7 +181,6 @@ BlockContact::Stats BlockContact::stats() const {
   s.full_build_s = full_build_s_;
   s.mean_verlet = steps_ ? verlet_sum_ / static_cast<double>(steps_) : 0.0;
   s.mean_corner = steps_ ? corner_sum_ / static_cast<double>(steps_) : 0.0;
-  s.mean_particle = steps_ ? particle_sum_ / static_cast<double>(steps_) : 0.0;
   return s;
 }
 
@@ -447,15 +446,16 @@ std::int32_t BlockContact::pair_across(std::int32_t node, std::int32_t s) const 
   return -1;
 }
 
-void BlockContact::vertex_pairs(const double* x0, const double* u, double drift) {
-  // The copies of a vertex meet the faces at that vertex of the other copies' blocks once they
-  // are R_v apart. Listed: the pairs of copies at least R_v - M_v apart, valid while no copy has
-  // moved by M_v / 2 relative to the vertex's first copy (relative motion is slow: the crack
-  // opening rates, not the speed of the impact).
-  // The relative motions are checked only once the bound on any node's travel (drift) has grown
-  // by M_v / (8 sqrt 3) since the last check (a copy's motion relative to another then grew by
-  // less than M_v / 4), against M_v / 4: so no copy moves M_v / 2 relative to the first copy
-  // between a listing and the next.
+void BlockContact::vertex_pairs(const double* x0, const double* u, const std::uint8_t* alive, double drift) {
+  // The live copies of a vertex meet the faces at that vertex of the other copies' blocks once
+  // they are R_v apart. Listed per vertex: for each pair of copies at least R_v - M_v apart, the
+  // first against the three faces at the vertex of the second's block; valid while no copy has
+  // moved by M_v / 2 relative to the vertex's first live copy (relative motion is slow: the crack
+  // opening rates, not the speed of the impact). The particles' faces at their vertex are in the
+  // particles' lists. The relative motions are checked only once the bound on any node's travel
+  // (drift) has grown by M_v / (8 sqrt 3) since the last check (a copy's motion relative to
+  // another then grew by less than M_v / 4), against M_v / 4: so no copy moves M_v / 2 relative
+  // to the first between a listing and the next.
   const double lim2 = (radius_ - vmargin_) * (radius_ - vmargin_), move2 = 0.0625 * vmargin_ * vmargin_;
   const bool check = !(2.0 * kSqrt3 * (drift - vcheck_drift_) < 0.25 * vmargin_);
   if (check) vcheck_drift_ = drift;
@@ -465,10 +465,19 @@ void BlockContact::vertex_pairs(const double* x0, const double* u, double drift)
     const std::int32_t v = active_vertices_[iv];
     if (!check && !vtx_dirty_[v]) continue;
     const std::int32_t c0 = vtx_start_[v], c1 = vtx_start_[v + 1];
+    std::int32_t first = c0;
+    while (first < c1 && !alive[vtx_nodes_[first] / 4]) ++first;
+    auto& entries = vtx_entries_[v];
+    if (first == c1) {  // no live copy left
+      entries.clear();
+      vtx_dirty_[v] = 0;
+      continue;
+    }
     double ref[3];
-    node_x(x0, u, vtx_nodes_[c0], ref);
+    node_x(x0, u, vtx_nodes_[first], ref);
     if (!vtx_dirty_[v]) {
-      for (std::int32_t q = c0 + 1; q < c1 && !vtx_dirty_[v]; ++q) {
+      for (std::int32_t q = first + 1; q < c1 && !vtx_dirty_[v]; ++q) {
+        if (!alive[vtx_nodes_[q] / 4]) continue;
         double p[3], d[3];
         node_x(x0, u, vtx_nodes_[q], p);
         for (int i = 0; i < 3; ++i) d[i] = p[i] - ref[i] - vtx_rel_[3 * q + i];
@@ -477,20 +486,90 @@ void BlockContact::vertex_pairs(const double* x0, const double* u, double drift)
       if (!vtx_dirty_[v]) continue;
     }
     vtx_dirty_[v] = 0;
-    auto& pairs = vtx_pairs_[v];
-    pairs.clear();
+    entries.clear();
     for (std::int32_t q = c0; q < c1; ++q) {
       double p[3];
       node_x(x0, u, vtx_nodes_[q], p);
       for (int i = 0; i < 3; ++i) vtx_rel_[3 * q + i] = p[i] - ref[i];
     }
-    for (std::int32_t q = c0; q < c1; ++q)
-      for (std::int32_t r = q + 1; r < c1; ++r) {
-        if (dist2(&vtx_rel_[3 * q], &vtx_rel_[3 * r]) < lim2) continue;
-        pairs.push_back({vtx_nodes_[q], vtx_nodes_[r]});
-        pairs.push_back({vtx_nodes_[r], vtx_nodes_[q]});
+    for (std::int32_t q = c0; q < c1; ++q) {
+      const std::int32_t a = vtx_nodes_[q];
+      if (!alive[a / 4]) continue;
+      for (std::int32_t r = c0; r < c1; ++r) {
+        const std::int32_t b = vtx_nodes_[r];
+        if (r == q || !alive[b / 4] || dist2(&vtx_rel_[3 * q], &vtx_rel_[3 * r]) < lim2) continue;
+        const std::int32_t blk = b / 4, lq = b % 4;
+        for (int qq = 0; qq < 4; ++qq)
+          if (qq != lq) {  // the face opposite the copy is not at the vertex
+            const std::int32_t fc = 4 * blk + qq;
+            if (face_vs_[fc] != -2) entries.push_back(Entry{a, fc, b, pair_across(a, face_vs_[fc])});
+          }
       }
+    }
   }
+}
+
+BlockContact::Entry BlockContact::particle_entry(std::int32_t node, std::int32_t face) const {
+  Entry en{node, face, -1, pair_across(node, face_vs_[face])};
+  const std::int32_t* fn = &face_nodes_[3 * face];
+  for (int k = 0; k < 3; ++k)
+    if (node_vertex_[fn[k]] == node_vertex_[node]) en.corner = fn[k];
+  return en;
+}
+
+void BlockContact::narrow(const Entry& en, const double* x0, const double* u, const std::uint8_t* br,
+                          const std::uint8_t* alive, double rv2, double depth, std::vector<Hit>& out) const {
+  if (!face_real(en.face, br, alive)) return;
+  if (en.pair >= 0 && br[en.pair] <= 1) return;  // the pair's own law while it is paired
+  double p[3];
+  node_x(x0, u, en.node, p);
+  if (en.corner >= 0) {  // at the node's own vertex: only from R_v away from the face's copy
+    double c[3];
+    node_x(x0, u, en.corner, c);
+    if (dist2(p, c) < rv2) return;
+  }
+  // The node has crossed the face's plane (by less than the depth limit) with its projection,
+  // the interpolation node, inside the face. It must also be behind the block's other real
+  // faces, and the face must be the least deep of them: a node in front of another real face
+  // of the block is outside the block on that side (across a crack, near an edge), not in it.
+  // Its other faces that are bonded (intact virtual surfaces) do not count: behind the face
+  // but in front of such a face, the node is inside the bonded neighbour, under the same real
+  // surface.
+  const std::int32_t blk = en.face / 4, qf = en.face % 4;
+  double n[3], g = 0;
+  if (!face_plane(x0, u, en.face, p, n, g) || !(g < 0) || g < -depth) return;
+  const std::int32_t* fn = &face_nodes_[3 * en.face];
+  double a[3], e0[3], e1[3], r[3];
+  node_x(x0, u, fn[0], a);
+  for (int i = 0; i < 3; ++i) {
+    e0[i] = x0[3 * fn[1] + i] + u[3 * fn[1] + i] - a[i];
+    e1[i] = x0[3 * fn[2] + i] + u[3 * fn[2] + i] - a[i];
+    r[i] = p[i] - g * n[i] - a[i];
+  }
+  const double d00 = e0[0] * e0[0] + e0[1] * e0[1] + e0[2] * e0[2];
+  const double d01 = e0[0] * e1[0] + e0[1] * e1[1] + e0[2] * e1[2];
+  const double d11 = e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2];
+  const double d20 = r[0] * e0[0] + r[1] * e0[1] + r[2] * e0[2];
+  const double d21 = r[0] * e1[0] + r[1] * e1[1] + r[2] * e1[2];
+  const double den = d00 * d11 - d01 * d01;
+  if (!(den > 0)) return;
+  const double w1 = (d11 * d20 - d01 * d21) / den, w2 = (d00 * d21 - d01 * d20) / den, w0 = 1.0 - w1 - w2;
+  if (w0 < 0 || w1 < 0 || w2 < 0) return;
+  for (int qq = 0; qq < 4; ++qq) {
+    const std::int32_t fq = 4 * blk + qq;
+    if (qq == qf || !face_real(fq, br, alive)) continue;
+    double nq[3], gq;
+    if (!face_plane(x0, u, fq, p, nq, gq)) continue;
+    if (!(gq < 0) || gq > g || (gq == g && qq < qf)) return;
+  }
+  Hit h;
+  h.en = en;
+  h.h[0] = g;
+  for (int i = 0; i < 3; ++i) h.h[1 + i] = n[i];
+  h.h[4] = w0;
+  h.h[5] = w1;
+  h.h[6] = w2;
+  out.push_back(h);
 }
 
 double BlockContact::apply(const double* x0, const double* u, const double* v, const std::uint8_t* br,
@@ -501,10 +580,14 @@ double BlockContact::apply(const double* x0, const double* u, const double* v, c
   if (face_nodes_.empty()) return 0.0;
   const double t0 = now_s();
   // Blocks eroded since the last step: their nodes are particles from now on.
+  new_particles_.clear();
   for (std::size_t e = 0; e < nce_; ++e)
     if (was_alive_[e] && !alive[e]) {
       was_alive_[e] = 0;
-      for (int k = 0; k < 4; ++k) particles_.push_back(static_cast<std::int32_t>(4 * e + k));
+      for (int k = 0; k < 4; ++k) {
+        particles_.push_back(static_cast<std::int32_t>(4 * e + k));
+        new_particles_.push_back(static_cast<std::int32_t>(4 * e + k));
+      }
     }
   // Faces that became real since the last step (a pair broke, a neighbour eroded). The flags are
   // compared with their copy of the last step 8 bytes at a time: most steps break no pair.
@@ -550,11 +633,13 @@ double BlockContact::apply(const double* x0, const double* u, const double* v, c
     // since (hence the wider pad).
     for (const std::int32_t fc : new_real_) query_face(fc, x0, u, depth_ + 2.0 * margin_);
   }
-  const std::size_t nlist = list_.size();
-  // This step's entries besides the list, appended to it for the narrow phase.
-  // (1) The corners: each listed pair of copies now R_v apart against the real faces at the
-  // vertex of the second copy's block.
-  vertex_pairs(x0, u, drift);
+  // Vertices whose copies were eroded: their corner lists are remade (particles are not in them).
+  for (const std::int32_t nd : new_particles_) {
+    const std::int32_t v = node_vertex_[nd];
+    if (vtx_active_[v]) vtx_dirty_[v] = 1;
+  }
+  vertex_pairs(x0, u, alive, drift);
+  const double t1 = now_s();
   if (!particles_.empty() &&
       (!fgrid_valid_ || !(2.0 * kSqrt3 * (drift_live - fgrid_drift_) < fmargin_) ||
        extra_faces_.size() * particles_.size() > 65536))
@@ -562,38 +647,35 @@ double BlockContact::apply(const double* x0, const double* u, const double* v, c
   if (part_faces_.size() < particles_.size()) part_faces_.resize(particles_.size());
   part_anchor_.resize(3 * particles_.size(), 0.0);
   part_valid_.resize(particles_.size(), 0);
-  const double rv2 = radius_ * radius_;
+  const double rv2 = radius_ * radius_, depth = depth_;
   const double pad_p = depth_ + 0.5 * fmargin_ + pmargin_;
   const int nt = std::max(1, omp_get_max_threads());
-  if (static_cast<int>(tl_.size()) < 2 * nt) tl_.resize(2 * nt);
+  if (static_cast<int>(tl_.size()) < nt) tl_.resize(nt);
+  const std::int64_t nl = static_cast<std::int64_t>(list_.size());
   const std::int64_t nav = static_cast<std::int64_t>(active_vertices_.size());
   const std::int64_t npart = static_cast<std::int64_t>(particles_.size());
-#pragma omp parallel num_threads(nt)
+  std::int64_t ncand = 0;
+  // The narrow phase over the three lists; each thread keeps its hits (few), merged below.
+#pragma omp parallel num_threads(nt) reduction(+ : ncand)
   {
-    const int t = omp_get_thread_num();
-    std::vector<Entry>& mine = tl_[t];
-    std::vector<Entry>& mine_p = tl_[nt + t];
+    std::vector<Hit>& mine = tl_[omp_get_thread_num()];
     mine.clear();
-    mine_p.clear();
+    // (1) The Verlet list: live nodes against the real faces not at their vertex.
+#pragma omp for schedule(static) nowait
+    for (std::int64_t q = 0; q < nl; ++q) {
+      const Entry& en = list_[q];
+      if (alive[en.node / 4]) narrow(en, x0, u, br, alive, rv2, depth, mine);  // a particle now: (3)
+    }
+    // (2) The corners: the live copies of a vertex, R_v apart, against its faces.
 #pragma omp for schedule(static) nowait
     for (std::int64_t iv = 0; iv < nav; ++iv)
-      for (const auto& pr : vtx_pairs_[active_vertices_[iv]]) {
-        double a[3], b[3];
-        node_x(x0, u, pr.first, a);
-        node_x(x0, u, pr.second, b);
-        if (dist2(a, b) < rv2) continue;
-        const std::int32_t blk = pr.second / 4, lq = pr.second % 4;
-        for (int qq = 0; qq < 4; ++qq) {
-          if (qq == lq) continue;  // the face opposite the copy is not at the vertex
-          const std::int32_t fc = 4 * blk + qq;
-          if (!face_real(fc, br, alive)) continue;
-          mine.push_back(Entry{pr.first, fc, pr.second, pair_across(pr.first, face_vs_[fc])});
-        }
+      for (const Entry& en : vtx_entries_[active_vertices_[iv]]) {
+        narrow(en, x0, u, br, alive, rv2, depth, mine);
+        ++ncand;
       }
-    // (2) The particles: against the real faces near them (their lists, from the face grid, kept
+    // (3) The particles: against the real faces near them (their lists, from the face grid, kept
     // while the particle has moved by less than M_p along every axis since its list was made)
-    // and those added since the grid was made, but not the faces at their own vertex (the
-    // corners are (1)'s).
+    // and those added since the grid was made; at their own vertex once R_v from its copy there.
 #pragma omp for schedule(static)
     for (std::int64_t k = 0; k < npart; ++k) {
       const std::int32_t nd = particles_[k];
@@ -614,94 +696,30 @@ double BlockContact::apply(const double* x0, const double* u, const double* v, c
         const std::int32_t cell = cell_of(p, p);
         for (std::int32_t q = fcell_start_[cell]; q < fcell_start_[cell + 1]; ++q) {
           const std::int32_t fc = fcell_faces_[q];
-          if (near(fc) && fc / 4 != nd / 4 && !at_corner(nd, fc)) lst.push_back(fc);
+          if (near(fc) && fc / 4 != nd / 4) lst.push_back(fc);
         }
       }
-      for (const std::int32_t fc : part_faces_[k])
-        if (face_real(fc, br, alive)) mine_p.push_back(Entry{nd, fc, -1, pair_across(nd, face_vs_[fc])});
+      for (const std::int32_t fc : part_faces_[k]) {
+        narrow(particle_entry(nd, fc), x0, u, br, alive, rv2, depth, mine);
+        ++ncand;
+      }
       for (const std::int32_t fc : extra_faces_)
-        if (near(fc) && fc / 4 != nd / 4 && !at_corner(nd, fc) && face_real(fc, br, alive))
-          mine_p.push_back(Entry{nd, fc, -1, pair_across(nd, face_vs_[fc])});
+        if (near(fc) && fc / 4 != nd / 4) {
+          narrow(particle_entry(nd, fc), x0, u, br, alive, rv2, depth, mine);
+          ++ncand;
+        }
     }
   }
-  for (int t = 0; t < nt; ++t) list_.insert(list_.end(), tl_[t].begin(), tl_[t].end());
-  corner_sum_ += static_cast<double>(list_.size() - nlist);
-  const std::size_t n_before_particles = list_.size();
-  for (int t = 0; t < nt; ++t) list_.insert(list_.end(), tl_[nt + t].begin(), tl_[nt + t].end());
-  particle_sum_ += static_cast<double>(list_.size() - n_before_particles);
-  verlet_sum_ += static_cast<double>(nlist);
-  const double t1 = now_s();
-  // Narrow phase, per entry (any thread: each writes its own entry).
-  const std::int64_t L = static_cast<std::int64_t>(list_.size());
-  hit_.resize(7 * static_cast<std::size_t>(L));
-  hit_on_.assign(static_cast<std::size_t>(L), 0);
-  const double depth = depth_;
-  const std::int64_t nl = static_cast<std::int64_t>(nlist);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t q = 0; q < L; ++q) {
-    const Entry& en = list_[q];
-    if (q < nl && !alive[en.node / 4]) continue;  // a particle now: (2) has its entries
-    if (!face_real(en.face, br, alive)) continue;
-    if (en.pair >= 0 && br[en.pair] <= 1) continue;  // the pair's own law while it is paired
-    double p[3];
-    node_x(x0, u, en.node, p);
-    // The node has crossed the face's plane (by less than the depth limit) with its projection,
-    // the interpolation node, inside the face. It must also be behind the block's other real
-    // faces, and the face must be the least deep of them: a node in front of another real face
-    // of the block is outside the block on that side (across a crack, near an edge), not in it.
-    // Its other faces that are bonded (intact virtual surfaces) do not count: behind the face
-    // but in front of such a face, the node is inside the bonded neighbour, under the same real
-    // surface.
-    const std::int32_t blk = en.face / 4, qf = en.face % 4;
-    double n[3], g = 0;
-    if (!face_plane(x0, u, en.face, p, n, g) || !(g < 0) || g < -depth) continue;
-    const std::int32_t* fn = &face_nodes_[3 * en.face];
-    double a[3], e0[3], e1[3], r[3];
-    node_x(x0, u, fn[0], a);
-    for (int i = 0; i < 3; ++i) {
-      e0[i] = x0[3 * fn[1] + i] + u[3 * fn[1] + i] - a[i];
-      e1[i] = x0[3 * fn[2] + i] + u[3 * fn[2] + i] - a[i];
-      r[i] = p[i] - g * n[i] - a[i];
-    }
-    const double d00 = e0[0] * e0[0] + e0[1] * e0[1] + e0[2] * e0[2];
-    const double d01 = e0[0] * e1[0] + e0[1] * e1[1] + e0[2] * e1[2];
-    const double d11 = e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2];
-    const double d20 = r[0] * e0[0] + r[1] * e0[1] + r[2] * e0[2];
-    const double d21 = r[0] * e1[0] + r[1] * e1[1] + r[2] * e1[2];
-    const double den = d00 * d11 - d01 * d01;
-    if (!(den > 0)) continue;
-    const double w1 = (d11 * d20 - d01 * d21) / den, w2 = (d00 * d21 - d01 * d20) / den, w0 = 1.0 - w1 - w2;
-    if (w0 < 0 || w1 < 0 || w2 < 0) continue;
-    bool other_side = false;
-    for (int qq = 0; qq < 4 && !other_side; ++qq) {
-      const std::int32_t fq = 4 * blk + qq;
-      if (qq == qf || !face_real(fq, br, alive)) continue;
-      double nq[3], gq;
-      if (!face_plane(x0, u, fq, p, nq, gq)) continue;
-      other_side = !(gq < 0) || gq > g || (gq == g && qq < qf);
-    }
-    if (other_side) continue;
-    double* h = &hit_[7 * q];
-    h[0] = g;
-    h[1] = n[0];
-    h[2] = n[1];
-    h[3] = n[2];
-    h[4] = w0;
-    h[5] = w1;
-    h[6] = w2;
-    hit_on_[q] = 1;
-  }
-
+  hits_.clear();
+  for (int t = 0; t < nt; ++t) hits_.insert(hits_.end(), tl_[t].begin(), tl_[t].end());
+  verlet_sum_ += static_cast<double>(nl);
+  corner_sum_ += static_cast<double>(ncand);
+  const std::int64_t L = nl + ncand;
   const double t2 = now_s();
   // The active contacts, one per (node, block), in that order: forces, friction and energies
   // summed in an order that no thread count or list history changes.
-  active_keys_.clear();
-  for (std::int64_t q = 0; q < L; ++q)
-    if (hit_on_[q]) active_keys_.push_back(static_cast<std::int64_t>(q));
-  std::sort(active_keys_.begin(), active_keys_.end(), [&](std::int64_t x, std::int64_t y) {
-    const Entry& a = list_[x];
-    const Entry& b = list_[y];
-    return a.node != b.node ? a.node < b.node : a.face < b.face;
+  std::sort(hits_.begin(), hits_.end(), [](const Hit& a, const Hit& b) {
+    return a.en.node != b.en.node ? a.en.node < b.en.node : a.en.face < b.en.face;
   });
   // Each contact's state carried from the last step (keys ascending): its offset (the
   // penetration it started with, as it has since shrunk) and its friction force.
@@ -711,9 +729,9 @@ double BlockContact::apply(const double* x0, const double* u, const double* v, c
   const std::size_t nold = keys.size();
   const double beta = p_.beta, tan_phi = p_.tan_phi;
   double friction_work = 0;
-  for (const std::int64_t qi : active_keys_) {
-    const Entry& en = list_[qi];
-    const double* h = &hit_[7 * static_cast<std::size_t>(qi)];
+  for (const Hit& hit : hits_) {
+    const Entry& en = hit.en;
+    const double* h = hit.h;
     const double n[3] = {h[1], h[2], h[3]}, w[3] = {h[4], h[5], h[6]};
     const std::int32_t* fn = &face_nodes_[3 * en.face];
     const std::int32_t blk = en.face / 4;
@@ -757,7 +775,6 @@ double BlockContact::apply(const double* x0, const double* u, const double* v, c
   }
   keys.swap(new_keys_);
   vals.swap(new_vals_);
-  list_.resize(nlist);  // the Verlet list without this step's corner entries
   const double t3 = now_s();
   build_s_ += t1 - t0;
   narrow_s_ += t2 - t1;

@@ -69,7 +69,7 @@ class BlockContact {
   /// penetration, and the wall seconds of the builds (and additions) and of the narrow phase.
   struct Stats {
     double mean_list = 0, max_pen = 0, build_s = 0, narrow_s = 0, forces_s = 0, full_build_s = 0;
-    double mean_verlet = 0, mean_corner = 0, mean_particle = 0;
+    double mean_verlet = 0, mean_corner = 0;  ///< the Verlet list's and the corner and particle lists' share
     std::int64_t max_active = 0, builds = 0, steps = 0;
   };
   Stats stats() const;
@@ -95,7 +95,15 @@ class BlockContact {
   bool at_corner(std::int32_t node, std::int32_t face) const;
   std::int32_t cell_of(const double* lo, const double* hi) const;
   void face_cells(std::int32_t face, const double* x0, const double* u, double pad, int c0[3], int c1[3]) const;
-  void vertex_pairs(const double* x0, const double* u, double drift);
+  struct Hit {
+    Entry en;
+    double h[7];  ///< g, n (3), w (3)
+  };
+  void vertex_pairs(const double* x0, const double* u, const std::uint8_t* alive, double drift);
+  /// The narrow phase of one candidate: appends a hit to out if the node is in contact.
+  void narrow(const Entry& en, const double* x0, const double* u, const std::uint8_t* sp_broken,
+              const std::uint8_t* alive, double rv2, double depth, std::vector<Hit>& out) const;
+  Entry particle_entry(std::int32_t node, std::int32_t face) const;
   std::int32_t pair_across(std::int32_t node, std::int32_t s) const;
   /// The unit outward normal of a face at positions x0 + u and the signed distance of p from its
   /// plane (negative behind it); false for a degenerate face.
@@ -125,7 +133,9 @@ class BlockContact {
   std::vector<std::int32_t> fcell_start_, fcell_faces_, fcell_fill_, real_faces_, extra_faces_;
   std::vector<std::int32_t> particles_;  ///< the nodes of eroded blocks
   std::vector<std::int32_t> new_real_;   ///< this step's new real faces
-  std::vector<std::vector<Entry>> tl_;   ///< per thread: its corner and particle entries of the step
+  std::vector<std::vector<Hit>> tl_;     ///< per thread: its hits of the step
+  std::vector<Hit> hits_;                ///< the step's contacts, in (node, face) order
+  std::vector<std::int32_t> new_particles_;
   std::vector<double> face_box_;         ///< 6 per face: its box at the build (real faces)
   // Per particle: its faces (from the face grid), the position they were found from, valid.
   std::vector<std::vector<std::int32_t>> part_faces_;
@@ -143,7 +153,7 @@ class BlockContact {
   std::vector<std::uint8_t> vtx_active_, vtx_dirty_;
   std::vector<std::int32_t> active_vertices_;
   std::vector<double> vtx_rel_;
-  std::vector<std::vector<std::pair<std::int32_t, std::int32_t>>> vtx_pairs_;
+  std::vector<std::vector<Entry>> vtx_entries_;
 
   double build_drift_ = 0;
   bool valid_ = false;
@@ -153,16 +163,12 @@ class BlockContact {
   std::vector<std::uint8_t> vs_real_;    ///< per virtual surface: a pair broken (as of the last step)
   std::vector<std::uint8_t> br_seen_;    ///< the pairs' flags as of the last step
 
-  // Per step: the narrow phase's results per entry, then the active entries in (node, face) order.
-  std::vector<double> hit_;              ///< 7 per entry: g, n (3), w (3)
-  std::vector<std::uint8_t> hit_on_;
-  std::vector<std::int64_t> active_keys_;
   std::vector<std::int64_t> new_keys_;
   std::vector<double> new_vals_;
   double energy_ = 0, damping_work_ = 0, max_pen_ = 0;
   std::int64_t active_ = 0;
   double list_sum_ = 0, max_pen_run_ = 0, build_s_ = 0, narrow_s_ = 0, forces_s_ = 0, full_build_s_ = 0;
-  double verlet_sum_ = 0, corner_sum_ = 0, particle_sum_ = 0;
+  double verlet_sum_ = 0, corner_sum_ = 0;
   std::int64_t steps_ = 0, max_active_run_ = 0;
 
 

@@ -3,6 +3,7 @@
 target_sources(cdem PRIVATE
   ini.cpp
   forrestal.cpp
+  resistance.cpp
   radial_cracks.cpp
   case_data.cpp
   markdown.cpp

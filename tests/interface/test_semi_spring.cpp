@@ -370,3 +370,33 @@ TEST(SemiSpring, WorkAndDamping) {
 }
 
 }  // namespace
+
+TEST(SemiSpring, ABrokenPairStaysPairedWhileClosedAndSeparatesOpenAndApart) {
+  SpringConsts c = table1_consts();
+  c.lost_far = 0.2 * std::sqrt(kFace);  // the solver's: a fifth of the face's size
+  const double n[3] = {0, 0, 1};
+  Pair p;
+  const double pull[3] = {0, 0, 2 * c.tension / c.kn};
+  p.step(c, pull, n);
+  ASSERT_EQ(p.broken, 1);
+  // Pressed back far beyond the contact tolerance (and slid beyond lost_far): still paired, and
+  // pushing with kn (-dn), however deep.
+  const double press[3] = {0.0, 0.0, -2 * c.tension / c.kn - 5e-4};
+  p.step(c, press, n);
+  const double slide[3] = {2 * c.lost_far, 0, 0};
+  p.step(c, slide, n);
+  EXPECT_EQ(p.broken, 1) << "a closed pair is never separated";
+  EXPECT_NEAR(p.fn, c.kn * 5e-4, 1e-9 * c.kn * 5e-4);
+  // Open again, beyond lost_far from its partner: separated, carrying nothing.
+  const double open[3] = {0, 0, 6e-4};
+  const SpringWork w = p.step(c, open, n);
+  EXPECT_EQ(p.broken, 2);
+  EXPECT_EQ(p.fn, 0.0);
+  EXPECT_EQ(w.work, 0.0);
+  // Open but near its partner (within lost_far): still paired.
+  Pair q;
+  q.step(c, pull, n);
+  const double a_bit[3] = {0.5 * c.lost_far, 0, 0};
+  q.step(c, a_bit, n);
+  EXPECT_EQ(q.broken, 1);
+}
