@@ -118,3 +118,33 @@ TEST(SolverTools, BadInput) {
     EXPECT_NE(h.out.find("Example"), std::string::npos) << t;
   }
 }
+
+TEST(SolverTools, ResistanceBesideForrestal) {
+  test::ScratchDir dir("solver-resistance");
+  std::string mesh = write_tiny_mesh(dir);
+  ASSERT_EQ(run(tool("cdem-build") + " " + mesh + " --velocity 300 -o " + (dir / "model.h5")).status, 0);
+  ASSERT_EQ(run(tool("cdem-run") + " " + (dir / "model.h5") + " --end-time 2e-5 --quiet -o " + (dir / "run.h5")).status, 0);
+  {
+    std::ofstream c(dir / "case.ini");
+    c << "proj-diameter = 0.010\nproj-length = 0.030\nproj-crh = 3.0\nproj-density = 7850\nvelocity = 300\n"
+         "concrete-density = 2500\nconcrete-cohesion = 12.1e6\nconcrete-friction = 40\n";
+  }
+  auto r = run(tool("cdem-resistance") + " " + (dir / "run.h5") + " --case " + (dir / "case.ini"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("t,depth,velocity,sigma,sigma_forrestal\n", 0), 0u) << "header first";
+  EXPECT_GT(test::count_lines(r.out), 3);
+  auto o = run(tool("cdem-resistance") + " " + (dir / "run.h5") + " --case " + (dir / "case.ini") + " -o " +
+               (dir / "res.csv"));
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_NE(o.out.find("tunnel_rows:"), std::string::npos);
+  // Bad input: no case file, a case without the projectile, a file that is no run.
+  EXPECT_EQ(run(tool("cdem-resistance") + " " + (dir / "run.h5")).status, 2);
+  { std::ofstream(dir / "empty.ini") << "velocity = 300\n"; }
+  auto e = run(tool("cdem-resistance") + " " + (dir / "run.h5") + " --case " + (dir / "empty.ini"));
+  EXPECT_EQ(e.status, 2);
+  EXPECT_NE(e.err.find("proj-"), std::string::npos) << e.err;
+  EXPECT_EQ(run(tool("cdem-resistance") + " " + (dir / "case.ini") + " --case " + (dir / "case.ini")).status, 2);
+  auto h = run(tool("cdem-resistance") + " --help");
+  EXPECT_EQ(h.status, 0);
+  EXPECT_NE(h.out.find("Example"), std::string::npos);
+}
