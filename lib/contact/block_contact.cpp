@@ -136,16 +136,11 @@ void BlockContact::setup(const Model& m, const std::vector<double>& vol, const B
   std::nth_element(area_.begin(), area_.begin() + static_cast<std::ptrdiff_t>(nf / 2), area_.end());
   radius_ = nf ? std::max(p.tolerance, 0.2 * std::sqrt(area_[nf / 2])) : p.tolerance;
   margin_ = 5.0 * p.tolerance;
-  vmargin_ = 0.5 * radius_;
   pmargin_ = 2.0 * p.tolerance;
   fmargin_ = 10.0 * p.tolerance;
   depth_ = 2.0 * p.tolerance;
   vs_real_.assign(nvs_, 0);
   br_seen_.assign(3 * nvs_, 0);
-  vtx_active_.assign(nvert, 0);
-  vtx_dirty_.assign(nvert, 1);
-  vtx_rel_.assign(3 * ncn, 0.0);
-  vtx_entries_.assign(nvert, {});
 
   // The grid: cells of half the median face extent over the target (nodes beyond it fall into
   // the edge cells), at most 2 million.
@@ -271,7 +266,6 @@ void BlockContact::build(const double* x0, const double* u, const std::uint8_t* 
   for (std::size_t f = 0; f < face_vs_.size(); ++f)
     if (face_real(static_cast<std::int32_t>(f), br, alive)) {
       query_face(static_cast<std::int32_t>(f), x0, u, depth_ + margin_);
-      activate_corners(static_cast<std::int32_t>(f));
     }
   build_drift_ = drift_live;
   valid_ = true;
@@ -342,17 +336,6 @@ void BlockContact::face_cells(std::int32_t face, const double* x0, const double*
     const double lo = std::min({P[0][i], P[1][i], P[2][i]}) - pad, hi = std::max({P[0][i], P[1][i], P[2][i]}) + pad;
     c0[i] = std::clamp(static_cast<int>(std::floor((lo - lo_[i]) / cell_)), 0, dims_[i] - 1);
     c1[i] = std::clamp(static_cast<int>(std::floor((hi - lo_[i]) / cell_)), 0, dims_[i] - 1);
-  }
-}
-
-void BlockContact::activate_corners(std::int32_t face) {
-  for (int k = 0; k < 3; ++k) {
-    const std::int32_t v = node_vertex_[face_nodes_[3 * face + k]];
-    if (!vtx_active_[v]) {
-      vtx_active_[v] = 1;
-      vtx_dirty_[v] = 1;
-      active_vertices_.push_back(v);
-    }
   }
 }
 
@@ -446,69 +429,6 @@ std::int32_t BlockContact::pair_across(std::int32_t node, std::int32_t s) const 
   return -1;
 }
 
-void BlockContact::vertex_pairs(const double* x0, const double* u, const std::uint8_t* alive, double drift) {
-  // The live copies of a vertex meet the faces at that vertex of the other copies' blocks once
-  // they are R_v apart. Listed per vertex: for each pair of copies at least R_v - M_v apart, the
-  // first against the three faces at the vertex of the second's block; valid while no copy has
-  // moved by M_v / 2 relative to the vertex's first live copy (relative motion is slow: the crack
-  // opening rates, not the speed of the impact). The particles' faces at their vertex are in the
-  // particles' lists. The relative motions are checked only once the bound on any node's travel
-  // (drift) has grown by M_v / (8 sqrt 3) since the last check (a copy's motion relative to
-  // another then grew by less than M_v / 4), against M_v / 4: so no copy moves M_v / 2 relative
-  // to the first between a listing and the next.
-  const double lim2 = (radius_ - vmargin_) * (radius_ - vmargin_), move2 = 0.0625 * vmargin_ * vmargin_;
-  const bool check = !(2.0 * kSqrt3 * (drift - vcheck_drift_) < 0.25 * vmargin_);
-  if (check) vcheck_drift_ = drift;
-  const std::int64_t nav = static_cast<std::int64_t>(active_vertices_.size());
-#pragma omp parallel for schedule(static)
-  for (std::int64_t iv = 0; iv < nav; ++iv) {
-    const std::int32_t v = active_vertices_[iv];
-    if (!check && !vtx_dirty_[v]) continue;
-    const std::int32_t c0 = vtx_start_[v], c1 = vtx_start_[v + 1];
-    std::int32_t first = c0;
-    while (first < c1 && !alive[vtx_nodes_[first] / 4]) ++first;
-    auto& entries = vtx_entries_[v];
-    if (first == c1) {  // no live copy left
-      entries.clear();
-      vtx_dirty_[v] = 0;
-      continue;
-    }
-    double ref[3];
-    node_x(x0, u, vtx_nodes_[first], ref);
-    if (!vtx_dirty_[v]) {
-      for (std::int32_t q = first + 1; q < c1 && !vtx_dirty_[v]; ++q) {
-        if (!alive[vtx_nodes_[q] / 4]) continue;
-        double p[3], d[3];
-        node_x(x0, u, vtx_nodes_[q], p);
-        for (int i = 0; i < 3; ++i) d[i] = p[i] - ref[i] - vtx_rel_[3 * q + i];
-        vtx_dirty_[v] = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] >= move2;
-      }
-      if (!vtx_dirty_[v]) continue;
-    }
-    vtx_dirty_[v] = 0;
-    entries.clear();
-    for (std::int32_t q = c0; q < c1; ++q) {
-      double p[3];
-      node_x(x0, u, vtx_nodes_[q], p);
-      for (int i = 0; i < 3; ++i) vtx_rel_[3 * q + i] = p[i] - ref[i];
-    }
-    for (std::int32_t q = c0; q < c1; ++q) {
-      const std::int32_t a = vtx_nodes_[q];
-      if (!alive[a / 4]) continue;
-      for (std::int32_t r = c0; r < c1; ++r) {
-        const std::int32_t b = vtx_nodes_[r];
-        if (r == q || !alive[b / 4] || dist2(&vtx_rel_[3 * q], &vtx_rel_[3 * r]) < lim2) continue;
-        const std::int32_t blk = b / 4, lq = b % 4;
-        for (int qq = 0; qq < 4; ++qq)
-          if (qq != lq) {  // the face opposite the copy is not at the vertex
-            const std::int32_t fc = 4 * blk + qq;
-            if (face_vs_[fc] != -2) entries.push_back(Entry{a, fc, b, pair_across(a, face_vs_[fc])});
-          }
-      }
-    }
-  }
-}
-
 BlockContact::Entry BlockContact::particle_entry(std::int32_t node, std::int32_t face) const {
   Entry en{node, face, -1, pair_across(node, face_vs_[face])};
   const std::int32_t* fn = &face_nodes_[3 * face];
@@ -573,7 +493,7 @@ void BlockContact::narrow(const Entry& en, const double* x0, const double* u, co
 }
 
 double BlockContact::apply(const double* x0, const double* u, const double* v, const std::uint8_t* br,
-                           const std::uint8_t* alive, double dt, double drift, double drift_live, double* f,
+                           const std::uint8_t* alive, double dt, double drift_live, double* f,
                            std::vector<std::int64_t>& keys, std::vector<double>& vals) {
   energy_ = damping_work_ = max_pen_ = 0;
   active_ = 0;
@@ -607,7 +527,6 @@ double BlockContact::apply(const double* x0, const double* u, const double* v, c
         const std::int32_t fc = vs_faces_[2 * s + side];
         if (!alive[fc / 4]) continue;
         new_real_.push_back(fc);
-        activate_corners(fc);
         // For the particles' search: the face and its box now.
         extra_faces_.push_back(fc);
         const std::int32_t* fn = &face_nodes_[3 * fc];
@@ -633,12 +552,6 @@ double BlockContact::apply(const double* x0, const double* u, const double* v, c
     // since (hence the wider pad).
     for (const std::int32_t fc : new_real_) query_face(fc, x0, u, depth_ + 2.0 * margin_);
   }
-  // Vertices whose copies were eroded: their corner lists are remade (particles are not in them).
-  for (const std::int32_t nd : new_particles_) {
-    const std::int32_t v = node_vertex_[nd];
-    if (vtx_active_[v]) vtx_dirty_[v] = 1;
-  }
-  vertex_pairs(x0, u, alive, drift);
   const double t1 = now_s();
   if (!particles_.empty() &&
       (!fgrid_valid_ || !(2.0 * kSqrt3 * (drift_live - fgrid_drift_) < fmargin_) ||
@@ -652,7 +565,6 @@ double BlockContact::apply(const double* x0, const double* u, const double* v, c
   const int nt = std::max(1, omp_get_max_threads());
   if (static_cast<int>(tl_.size()) < nt) tl_.resize(nt);
   const std::int64_t nl = static_cast<std::int64_t>(list_.size());
-  const std::int64_t nav = static_cast<std::int64_t>(active_vertices_.size());
   const std::int64_t npart = static_cast<std::int64_t>(particles_.size());
   std::int64_t ncand = 0;
   // The narrow phase over the three lists; each thread keeps its hits (few), merged below.
@@ -666,14 +578,7 @@ double BlockContact::apply(const double* x0, const double* u, const double* v, c
       const Entry& en = list_[q];
       if (alive[en.node / 4]) narrow(en, x0, u, br, alive, rv2, depth, mine);  // a particle now: (3)
     }
-    // (2) The corners: the live copies of a vertex, R_v apart, against its faces.
-#pragma omp for schedule(static) nowait
-    for (std::int64_t iv = 0; iv < nav; ++iv)
-      for (const Entry& en : vtx_entries_[active_vertices_[iv]]) {
-        narrow(en, x0, u, br, alive, rv2, depth, mine);
-        ++ncand;
-      }
-    // (3) The particles: against the real faces near them (their lists, from the face grid, kept
+    // (2) The particles: against the real faces near them (their lists, from the face grid, kept
     // while the particle has moved by less than M_p along every axis since its list was made)
     // and those added since the grid was made; at their own vertex once R_v from its copy there.
 #pragma omp for schedule(static)

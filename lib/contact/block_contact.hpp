@@ -49,14 +49,14 @@ class BlockContact {
   bool enabled() const { return !face_nodes_.empty(); }
 
   /// Adds the contact forces for positions x0 + u and velocities v to f. sp_broken: the node
-  /// pairs' flags (0 intact, 1 broken, 2 separated), alive: per element; drift, drift_live: a
-  /// bound on how far any node, and any node of a live block, has moved along any axis since the
-  /// start (Solver). keys, vals: the
+  /// pairs' flags (0 intact, 1 broken, 2 separated), alive: per element; drift_live: a bound on
+  /// how far any node of a live block has moved along any axis since the start (Solver). keys,
+  /// vals: the
   /// contacts of the last step, in and out (SolverState): node << 32 | block, ascending, and 4
   /// values each, the offset (m) and the friction force (N, 3). Returns the friction work;
   /// damping_work(), energy() after.
   double apply(const double* x0, const double* u, const double* v, const std::uint8_t* sp_broken,
-               const std::uint8_t* alive, double dt, double drift, double drift_live, double* f,
+               const std::uint8_t* alive, double dt, double drift_live, double* f,
                std::vector<std::int64_t>& keys,
                std::vector<double>& vals);
 
@@ -91,7 +91,6 @@ class BlockContact {
   void query_face(std::int32_t face, const double* x0, const double* u, double pad);
   void build_face_grid(const double* x0, const double* u, const std::uint8_t* sp_broken, const std::uint8_t* alive,
                        double drift_live);
-  void activate_corners(std::int32_t face);
   bool at_corner(std::int32_t node, std::int32_t face) const;
   std::int32_t cell_of(const double* lo, const double* hi) const;
   void face_cells(std::int32_t face, const double* x0, const double* u, double pad, int c0[3], int c1[3]) const;
@@ -99,7 +98,6 @@ class BlockContact {
     Entry en;
     double h[7];  ///< g, n (3), w (3)
   };
-  void vertex_pairs(const double* x0, const double* u, const std::uint8_t* alive, double drift);
   /// The narrow phase of one candidate: appends a hit to out if the node is in contact.
   void narrow(const Entry& en, const double* x0, const double* u, const std::uint8_t* sp_broken,
               const std::uint8_t* alive, double rv2, double depth, std::vector<Hit>& out) const;
@@ -146,14 +144,7 @@ class BlockContact {
   double fgrid_drift_ = 0;
   bool fgrid_valid_ = false;
   std::vector<std::uint8_t> was_alive_;
-  double vmargin_ = 0;                   ///< M_v: the corner lists' margin
-  double vcheck_drift_ = -1e300;         ///< drift at the corner lists' last check
-  // The corner lists: the vertices with a real face, and per vertex its pairs of copies that are
-  // (nearly) R_v apart, with the copies' positions relative to the first copy when listed.
-  std::vector<std::uint8_t> vtx_active_, vtx_dirty_;
-  std::vector<std::int32_t> active_vertices_;
-  std::vector<double> vtx_rel_;
-  std::vector<std::vector<Entry>> vtx_entries_;
+
 
   double build_drift_ = 0;
   bool valid_ = false;

@@ -911,6 +911,17 @@ void Solver::balance_threads() {
 }
 
 void Solver::step() {
+  if (!synced_) {
+    // The state may have been set from outside since construction (a checkpoint, cdem-bench's
+    // --state): the blocks eroded in it are eroded here too (their pairs' flags are state).
+    for (std::size_t e = 0; e < m_.num_concrete_elems; ++e)
+      if (!s_.alive[e] && !eroded_done_[e]) {
+        eroded_done_[e] = 1;
+        std::fill(dof_live_.begin() + static_cast<std::ptrdiff_t>(12 * e),
+                  dof_live_.begin() + static_cast<std::ptrdiff_t>(12 * e + 12), 0);
+      }
+    synced_ = true;
+  }
   std::fill(work_local_.begin(), work_local_.end(), 0.0);
   using clock = std::chrono::steady_clock;
   auto t0 = clock::now();
@@ -1286,7 +1297,7 @@ void Solver::symmetry_forces() {
 void Solver::contact_forces() {
   if (blocks_.enabled()) {
     work_local_[kWorkFriction] += blocks_.apply(m_.x0.data(), s_.u.data(), s_.v.data(), s_.sp_broken.data(),
-                                                s_.alive.data(), dt_, drift_, drift_live_, f_.data(), s_.block_keys,
+                                                s_.alive.data(), dt_, drift_live_, f_.data(), s_.block_keys,
                                                 s_.block_vals);
     work_local_[kWorkDamp] += blocks_.damping_work();
   }

@@ -139,6 +139,7 @@ class Solver {
   double drift_ = 0;                       ///< sum over the steps of dt max |v_i|: a bound on any node's travel
   double drift_live_ = 0;                  ///< the same over the live concrete blocks' nodes (block contact)
   std::vector<std::int64_t> dof_live_;     ///< 3 per node: all ones on a live concrete block's node, else 0
+  bool synced_ = false;                    ///< step() has taken the eroded blocks from the state
   std::vector<double> f_;             ///< 3 per node: force of this step
   std::vector<double> elem_dm0inv_;   ///< 9 per element: inverse of the initial edge matrix
   /// 8 per concrete element: the erosion pre-check's 1 / |e0|^2 of its 6 edges and thr, then 0

@@ -134,7 +134,7 @@ struct Probe {
       for (int i = 0; i < 3; ++i) v[3 * nd + i] = vel[i];
     }
     f.assign(3 * m.num_nodes(), 0.0);
-    bc.apply(m.x0.data(), u.data(), v.data(), br.data(), alive.data(), dt, 0.0, 0.0, f.data(), keys, vals);
+    bc.apply(m.x0.data(), u.data(), v.data(), br.data(), alive.data(), dt, 0.0, f.data(), keys, vals);
   }
   /// The block of the cube whose contact the apex has (-1 none).
   std::int32_t target() const { return keys.empty() ? -1 : static_cast<std::int32_t>(keys[0] & 0xffffffff); }
