@@ -1,1 +1,1 @@
-target_sources(cdem PRIVATE projectile_contact.cpp block_contact.cpp)
+target_sources(cdem PRIVATE projectile_contact.cpp block_contact.cpp overlap.cpp)

@@ -13,6 +13,7 @@
 #include "../solver/structured_mesh.hpp"
 #include "../solver/table1.hpp"
 #include "contact/block_contact.hpp"
+#include "contact/overlap.hpp"
 #include "solver/element_kernel.hpp"
 #include "model/model.hpp"
 #include "solver/solver.hpp"
@@ -302,4 +303,23 @@ TEST(BlockContact, ErodedParticleStopsAtTheWall) {
   EXPECT_GT(lowest, -p.contact_tolerance) << "a particle went into the wall";
   for (int k = 0; k < 4; ++k) EXPECT_GT(s.state().v[3 * (4 * e_p + k) + 2], -1.0) << "particle " << k << " still falls";
   RecordProperty("lowest_particle_z", std::to_string(lowest));
+}
+
+TEST(BlockContact, OverlapCheckMeasuresTheDepthInsideABlock) {
+  // The independent check (contact/overlap.hpp): the probe's apex pushed 0.5 mm into the cube is
+  // 0.5 mm - 1 um inside it (its top face the nearest), nothing when it is above.
+  Probe pr(0.0);
+  Overlaps o = deepest_overlaps(pr.m, pr.u.data(), pr.alive.data());
+  EXPECT_EQ(o.live.depth, 0.0);
+  const double still[3] = {0, 0, 0};
+  pr.move(0, 0, -5e-4, still);
+  o = deepest_overlaps(pr.m, pr.u.data(), pr.alive.data());
+  EXPECT_NEAR(o.live.depth, 5e-4 - 1e-6, 1e-12);
+  EXPECT_EQ(o.live.node, pr.apex);
+  EXPECT_NE(o.live.block, pr.tet);
+  // Eroded, the probe's nodes are particles: reported apart.
+  pr.alive[pr.tet] = 0;
+  o = deepest_overlaps(pr.m, pr.u.data(), pr.alive.data());
+  EXPECT_EQ(o.live.depth, 0.0);
+  EXPECT_NEAR(o.particle.depth, 5e-4 - 1e-6, 1e-12);
 }

@@ -148,3 +148,22 @@ TEST(SolverTools, ResistanceBesideForrestal) {
   EXPECT_EQ(h.status, 0);
   EXPECT_NE(h.out.find("Example"), std::string::npos);
 }
+
+TEST(SolverTools, OverlapPerFrame) {
+  test::ScratchDir dir("solver-overlap");
+  std::string mesh = write_tiny_mesh(dir);
+  ASSERT_EQ(run(tool("cdem-build") + " " + mesh + " --velocity 300 -o " + (dir / "model.h5")).status, 0);
+  ASSERT_EQ(run(tool("cdem-run") + " " + (dir / "model.h5") + " --end-time 2e-5 --frame-interval 5e-6 --quiet -o " +
+                (dir / "run.h5")).status, 0);
+  auto r = run(tool("cdem-overlap") + " " + (dir / "run.h5"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("t,live_depth,", 0), 0u) << "header first";
+  EXPECT_GE(test::count_lines(r.out), 5) << "a row per frame";
+  auto o = run(tool("cdem-overlap") + " " + (dir / "run.h5") + " -o " + (dir / "ov.csv"));
+  ASSERT_EQ(o.status, 0) << o.err;
+  EXPECT_NE(o.out.find("live_max_depth_m:"), std::string::npos);
+  EXPECT_EQ(run(tool("cdem-overlap") + " " + (dir / "model.h5")).status, 2) << "a model is not a run";
+  auto h = run(tool("cdem-overlap") + " --help");
+  EXPECT_EQ(h.status, 0);
+  EXPECT_NE(h.out.find("Example"), std::string::npos);
+}
