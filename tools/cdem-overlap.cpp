@@ -1,5 +1,6 @@
 // cdem-overlap: how deep the concrete blocks interpenetrate in each frame of a run, as CSV (the
-// deepest node of a live block inside another live block, and the deepest particle), and with
+// deepest node of a live block inside another live block, the deepest particle, and the deepest
+// live node inside a block that has no copy of its vertex), and with
 // -o a key: value summary of the run's deepest. Independent of the contact it checks: every node
 // against every live block (lib/contact/overlap). The blocks eroded by the end count as eroded
 // in every frame (the run keeps the final alive flags only).
@@ -38,7 +39,8 @@ int main(int argc, char** argv) {
       if (!file) throw InputError(out + ": cannot write");
     }
     std::ostream& os = out == "-" ? std::cout : file;
-    os << "t,live_depth,live_node,live_block,particle_depth,particle_node,particle_block\n";
+    os << "t,live_depth,live_node,live_block,particle_depth,particle_node,particle_block,apart_depth,apart_node,"
+          "apart_block\n";
     Overlaps worst;
     double t_live = 0;
     char buf[192];
@@ -48,20 +50,23 @@ int main(int argc, char** argv) {
       const std::vector<double> u = f.read<double>(name);
       if (u.size() != 3 * m.num_nodes()) throw InputError(run_path + ": " + name + " does not match the model");
       const Overlaps o = deepest_overlaps(m, u.data(), alive.data());
-      std::snprintf(buf, sizeof buf, "%.9g,%.6g,%d,%d,%.6g,%d,%d\n", times[k], o.live.depth, o.live.node, o.live.block,
-                    o.particle.depth, o.particle.node, o.particle.block);
+      std::snprintf(buf, sizeof buf, "%.9g,%.6g,%d,%d,%.6g,%d,%d,%.6g,%d,%d\n", times[k], o.live.depth, o.live.node,
+                    o.live.block, o.particle.depth, o.particle.node, o.particle.block, o.live_apart.depth,
+                    o.live_apart.node, o.live_apart.block);
       os << buf;
       if (o.live.depth > worst.live.depth) {
         worst.live = o.live;
         t_live = times[k];
       }
       if (o.particle.depth > worst.particle.depth) worst.particle = o.particle;
+      if (o.live_apart.depth > worst.live_apart.depth) worst.live_apart = o.live_apart;
     }
     if (out != "-") {
       file.close();
       if (!file || std::rename(tmp.c_str(), out.c_str()) != 0) throw InputError(out + ": cannot write");
-      std::printf("frames: %zu\nlive_max_depth_m: %.4e\nlive_max_at_s: %.4e\nparticle_max_depth_m: %.4e\n", times.size(),
-                  worst.live.depth, t_live, worst.particle.depth);
+      std::printf("frames: %zu\nlive_max_depth_m: %.4e\nlive_max_at_s: %.4e\nlive_apart_max_depth_m: %.4e\n"
+                  "particle_max_depth_m: %.4e\n",
+                  times.size(), worst.live.depth, t_live, worst.live_apart.depth, worst.particle.depth);
     }
     return 0;
   });

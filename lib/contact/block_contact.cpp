@@ -502,7 +502,7 @@ double BlockContact::apply(const double* x0, const double* u, const double* v, c
   // Blocks eroded since the last step: their nodes are particles from now on.
   new_particles_.clear();
   for (std::size_t e = 0; e < nce_; ++e)
-    if (was_alive_[e] && !alive[e]) {
+    if (was_alive_[e] && !alive[e] && p_.particles) {
       was_alive_[e] = 0;
       for (int k = 0; k < 4; ++k) {
         particles_.push_back(static_cast<std::int32_t>(4 * e + k));

@@ -40,6 +40,9 @@ struct BlockContactParams {
   double tan_phi = 0;        ///< Coulomb friction of the faces (the concrete's friction angle)
   double beta = 0;           ///< s: stiffness damping of the contact spring (beta / spring factor)
   double spring_factor = 100;///< the semi-springs' factor (free faces' stiffness)
+  /// The nodes of eroded blocks (particles) meet the real faces too; false: they meet the faces
+  /// they were bonded to through their broken pairs only (docs/model.md: why).
+  bool particles = false;
 };
 
 class BlockContact {

@@ -108,6 +108,13 @@ Overlaps deepest_overlaps(const Model& m, const double* u, const std::uint8_t* a
         o.node = static_cast<std::int32_t>(i);
         o.block = e;
       }
+      bool apart = alive[i / 4] != 0;
+      for (int k = 0; k < 4 && apart; ++k) apart = m.node_orig[4 * e + k] != m.node_orig[i];
+      if (apart && depth > r.live_apart.depth) {
+        r.live_apart.depth = depth;
+        r.live_apart.node = static_cast<std::int32_t>(i);
+        r.live_apart.block = e;
+      }
     }
   }
   return r;

@@ -19,6 +19,9 @@ struct Overlap {
 
 struct Overlaps {
   Overlap live, particle;
+  /// A live node inside a block that has no copy of the node's own vertex (away from the
+  /// corners that the block contact leaves to the semi-springs: block_contact.hpp).
+  Overlap live_apart;
 };
 
 /// The deepest node of each kind inside a live concrete block other than its own, at positions

@@ -25,6 +25,8 @@ void add_run_options(CLI::App& app, RunParams& p) {
       ->capture_default_str();
   app.add_flag("!--no-block-contact", p.block_contact,
                "No contact between the concrete blocks' real surfaces (only a broken pair's partners meet)");
+  app.add_flag("--particle-contact", p.particle_contact,
+               "Eroded blocks' nodes (particles) meet every real face too, not only those they were bonded to");
   app.add_option("--rest-velocity", p.rest_velocity,
                  "Stop when the projectile moves into the target slower than this, m/s")->capture_default_str();
   app.add_flag("!--no-stop-at-rest", p.stop_at_rest, "Run to the end time even after the projectile stops");

@@ -25,6 +25,9 @@ struct RunParams {
   /// Contact between the concrete blocks' real surfaces (contact/block_contact.hpp): fragments and
   /// eroded particles meet the faces of the other blocks. false: only the semi-springs' partners.
   bool block_contact = true;
+  /// The block contact's spring nodes include the eroded blocks' nodes (particles); false: a
+  /// particle meets the projectile and, through its broken pairs, the faces it was bonded to.
+  bool particle_contact = false;
   /// Target surface of the projectile contact: "faceted" (the mesh's faces), "ogive" (the exact
   /// body of a rigid projectile the mesher generated), "auto" (ogive where it applies).
   std::string contact_surface = "auto";

@@ -735,6 +735,7 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
     bp.tan_phi = std::tan(m_.concrete.friction_deg * M_PI / 180.0);
     bp.beta = p_.beta / m_.params.spring_factor;  // as the semi-springs (spring_forces)
     bp.spring_factor = m_.params.spring_factor;
+    bp.particles = p_.particle_contact;
     blocks_.setup(m_, elem_v0_, bp);
   }
   work_local_.assign(kWorkCount, 0.0);

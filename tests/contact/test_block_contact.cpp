@@ -288,6 +288,7 @@ TEST(BlockContact, ErodedParticleStopsAtTheWall) {
   p.plastic = false;
   p.breakable = false;
   p.stop_at_rest = false;
+  p.particle_contact = true;
   Solver s(m, p);
   std::int32_t e_p = -1;
   for (std::size_t e = 0; e < m.num_concrete_elems; ++e)
