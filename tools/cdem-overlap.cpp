@@ -5,12 +5,12 @@
 // against every live block (lib/contact/overlap). The blocks eroded by the end count as eroded
 // in every frame (the run keeps the final alive flags only).
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 
 #include "contact/overlap.hpp"
 #include "core/cli.hpp"
 #include "core/error.hpp"
+#include "crack/text_out.hpp"
 #include "io/h5.hpp"
 #include "io/schema.hpp"
 #include "model/model_io.hpp"
@@ -32,13 +32,8 @@ int main(int argc, char** argv) {
     const std::vector<std::uint8_t> alive = f.read<std::uint8_t>("/final/elem_alive");
     if (alive.size() != m.num_elems()) throw InputError(run_path + ": /final/elem_alive does not match the model");
     const std::vector<double> times = f.read<double>("/frames/time");
-    std::ofstream file;
-    const std::string tmp = out + ".tmp";
-    if (out != "-") {
-      file.open(tmp);
-      if (!file) throw InputError(out + ": cannot write");
-    }
-    std::ostream& os = out == "-" ? std::cout : file;
+    crack::TextFile file(out);  // written under a temporary name, renamed when complete
+    std::ostream& os = file.out();
     os << "t,live_depth,live_node,live_block,particle_depth,particle_node,particle_block,apart_depth,apart_node,"
           "apart_block\n";
     Overlaps worst;
@@ -61,9 +56,8 @@ int main(int argc, char** argv) {
       if (o.particle.depth > worst.particle.depth) worst.particle = o.particle;
       if (o.live_apart.depth > worst.live_apart.depth) worst.live_apart = o.live_apart;
     }
+    file.commit();
     if (out != "-") {
-      file.close();
-      if (!file || std::rename(tmp.c_str(), out.c_str()) != 0) throw InputError(out + ": cannot write");
       std::printf("frames: %zu\nlive_max_depth_m: %.4e\nlive_max_at_s: %.4e\nlive_apart_max_depth_m: %.4e\n"
                   "particle_max_depth_m: %.4e\n",
                   times.size(), worst.live.depth, t_live, worst.live_apart.depth, worst.particle.depth);

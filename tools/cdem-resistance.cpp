@@ -3,11 +3,11 @@
 // -o, a key: value summary over the tunnel (depth beyond 2 d). The logic is lib/report/resistance.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 
 #include "core/cli.hpp"
 #include "core/error.hpp"
+#include "crack/text_out.hpp"
 #include "io/h5.hpp"
 #include "io/schema.hpp"
 #include "report/ini.hpp"
@@ -69,13 +69,8 @@ int main(int argc, char** argv) {
     const std::size_t n = dims[0];
     const auto rows = report::resistance_history(column(d, cols, n, "t", run_path), column(d, cols, n, "depth", run_path),
                                                  column(d, cols, n, "velocity", run_path), in, window);
-    std::ofstream file;
-    const std::string tmp = out + ".tmp";
-    if (out != "-") {
-      file.open(tmp);
-      if (!file) throw InputError(out + ": cannot write");
-    }
-    std::ostream& os = out == "-" ? std::cout : file;
+    crack::TextFile file(out);  // written under a temporary name, renamed when complete
+    std::ostream& os = file.out();
     os << "t,depth,velocity,sigma,sigma_forrestal\n";
     char buf[160];
     double s_model = 0, s_forr = 0;
@@ -89,9 +84,8 @@ int main(int argc, char** argv) {
         ++k;
       }
     }
+    file.commit();
     if (out != "-") {
-      file.close();
-      if (!file || std::rename(tmp.c_str(), out.c_str()) != 0) throw InputError(out + ": cannot write");
       std::printf("tunnel_rows: %zu\n", k);
       if (k) {
         std::printf("tunnel_mean_sigma_MPa: %.1f\ntunnel_mean_forrestal_MPa: %.1f\ntunnel_ratio: %.3f\n", 1e-6 * s_model / k,

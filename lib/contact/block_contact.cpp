@@ -10,6 +10,7 @@
 #include <numeric>
 
 #include "contact/coulomb.hpp"
+#include "contact/triangle.hpp"
 #include "core/error.hpp"
 #include "model/model.hpp"
 
@@ -303,19 +304,21 @@ void BlockContact::build_face_grid(const double* x0, const double* u, const std:
           }
     }
   }
-  for (const std::int32_t f : real_faces_) {
-    const std::int32_t* fn = &face_nodes_[3 * f];
-    double P[3][3];
-    for (int k = 0; k < 3; ++k) node_x(x0, u, fn[k], P[k]);
-    double* b = &face_box_[6 * static_cast<std::size_t>(f)];
-    for (int i = 0; i < 3; ++i) {
-      b[i] = std::min({P[0][i], P[1][i], P[2][i]});
-      b[3 + i] = std::max({P[0][i], P[1][i], P[2][i]});
-    }
-  }
+  for (const std::int32_t f : real_faces_) store_face_box(f, x0, u);
   std::fill(part_valid_.begin(), part_valid_.end(), 0);
   fgrid_drift_ = drift_live;
   fgrid_valid_ = true;
+}
+
+void BlockContact::store_face_box(std::int32_t face, const double* x0, const double* u) {
+  const std::int32_t* fn = &face_nodes_[3 * face];
+  double P[3][3];
+  for (int k = 0; k < 3; ++k) node_x(x0, u, fn[k], P[k]);
+  double* b = &face_box_[6 * static_cast<std::size_t>(face)];
+  for (int i = 0; i < 3; ++i) {
+    b[i] = std::min({P[0][i], P[1][i], P[2][i]});
+    b[3 + i] = std::max({P[0][i], P[1][i], P[2][i]});
+  }
 }
 
 std::int32_t BlockContact::cell_of(const double* lo, const double* hi) const {
@@ -466,15 +469,8 @@ void BlockContact::narrow(const Entry& en, const double* x0, const double* u, co
     e1[i] = x0[3 * fn[2] + i] + u[3 * fn[2] + i] - a[i];
     r[i] = p[i] - g * n[i] - a[i];
   }
-  const double d00 = e0[0] * e0[0] + e0[1] * e0[1] + e0[2] * e0[2];
-  const double d01 = e0[0] * e1[0] + e0[1] * e1[1] + e0[2] * e1[2];
-  const double d11 = e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2];
-  const double d20 = r[0] * e0[0] + r[1] * e0[1] + r[2] * e0[2];
-  const double d21 = r[0] * e1[0] + r[1] * e1[1] + r[2] * e1[2];
-  const double den = d00 * d11 - d01 * d01;
-  if (!(den > 0)) return;
-  const double w1 = (d11 * d20 - d01 * d21) / den, w2 = (d00 * d21 - d01 * d20) / den, w0 = 1.0 - w1 - w2;
-  if (w0 < 0 || w1 < 0 || w2 < 0) return;
+  double w[3];
+  if (!projection_weights(e0, e1, r, w) || w[0] < 0 || w[1] < 0 || w[2] < 0) return;
   for (int qq = 0; qq < 4; ++qq) {
     const std::int32_t fq = 4 * blk + qq;
     if (qq == qf || !face_real(fq, br, alive)) continue;
@@ -486,9 +482,7 @@ void BlockContact::narrow(const Entry& en, const double* x0, const double* u, co
   h.en = en;
   h.h[0] = g;
   for (int i = 0; i < 3; ++i) h.h[1 + i] = n[i];
-  h.h[4] = w0;
-  h.h[5] = w1;
-  h.h[6] = w2;
+  for (int k = 0; k < 3; ++k) h.h[4 + k] = w[k];
   out.push_back(h);
 }
 
@@ -529,14 +523,7 @@ double BlockContact::apply(const double* x0, const double* u, const double* v, c
         new_real_.push_back(fc);
         // For the particles' search: the face and its box now.
         extra_faces_.push_back(fc);
-        const std::int32_t* fn = &face_nodes_[3 * fc];
-        double P[3][3];
-        for (int k = 0; k < 3; ++k) node_x(x0, u, fn[k], P[k]);
-        double* bx = &face_box_[6 * static_cast<std::size_t>(fc)];
-        for (int i = 0; i < 3; ++i) {
-          bx[i] = std::min({P[0][i], P[1][i], P[2][i]});
-          bx[3 + i] = std::max({P[0][i], P[1][i], P[2][i]});
-        }
+        store_face_box(fc, x0, u);
       }
     }
   }

@@ -96,6 +96,7 @@ class BlockContact {
                        double drift_live);
   bool at_corner(std::int32_t node, std::int32_t face) const;
   std::int32_t cell_of(const double* lo, const double* hi) const;
+  void store_face_box(std::int32_t face, const double* x0, const double* u);
   void face_cells(std::int32_t face, const double* x0, const double* u, double pad, int c0[3], int c1[3]) const;
   struct Hit {
     Entry en;

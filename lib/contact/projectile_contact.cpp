@@ -1,6 +1,7 @@
 #include "contact/projectile_contact.hpp"
 
 #include "contact/coulomb.hpp"
+#include "contact/triangle.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -219,15 +220,9 @@ double ProjectileContact::apply(const double* x, const double* v, double dt, dou
         e1[i] = c[i] - a[i];
         r[i] = p[i] - g * n[i] - a[i];
       }
-      const double d00 = e0[0] * e0[0] + e0[1] * e0[1] + e0[2] * e0[2];
-      const double d01 = e0[0] * e1[0] + e0[1] * e1[1] + e0[2] * e1[2];
-      const double d11 = e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2];
-      const double d20 = r[0] * e0[0] + r[1] * e0[1] + r[2] * e0[2];
-      const double d21 = r[0] * e1[0] + r[1] * e1[1] + r[2] * e1[2];
-      const double den = d00 * d11 - d01 * d01;
-      if (den <= 0) continue;
-      const double w1 = (d11 * d20 - d01 * d21) / den, w2 = (d00 * d21 - d01 * d20) / den;
-      const double w0 = 1.0 - w1 - w2;
+      double wp[3];
+      if (!projection_weights(e0, e1, r, wp)) continue;
+      const double w0 = wp[0], w1 = wp[1], w2 = wp[2];
       const double eps = -1e-3;
       if (w0 < eps || w1 < eps || w2 < eps) continue;
       best_g = g;
