@@ -176,7 +176,7 @@ BlockContact::Stats BlockContact::stats() const {
   s.steps = steps_;
   s.full_build_s = full_build_s_;
   s.mean_verlet = steps_ ? verlet_sum_ / static_cast<double>(steps_) : 0.0;
-  s.mean_corner = steps_ ? corner_sum_ / static_cast<double>(steps_) : 0.0;
+  s.mean_particle = steps_ ? particle_sum_ / static_cast<double>(steps_) : 0.0;
   return s;
 }
 
@@ -605,7 +605,7 @@ double BlockContact::apply(const double* x0, const double* u, const double* v, c
   hits_.clear();
   for (int t = 0; t < nt; ++t) hits_.insert(hits_.end(), tl_[t].begin(), tl_[t].end());
   verlet_sum_ += static_cast<double>(nl);
-  corner_sum_ += static_cast<double>(ncand);
+  particle_sum_ += static_cast<double>(ncand);
   const std::int64_t L = nl + ncand;
   const double t2 = now_s();
   // The active contacts, one per (node, block), in that order: forces, friction and energies

@@ -1,11 +1,12 @@
 #pragma once
 // Contact between the concrete blocks' real surfaces (Sec. 2.1, Fig. 2b): the discontinuum half of
-// CDEM. Every concrete block node (a spring node, of a live block or an eroded particle) against
-// every real face of any other live block: a node that has crossed a face's plane, by less than
-// the depth limit, with its projection (the interpolation node) inside the face, gets a normal
-// penalty spring along the face normal, Coulomb friction with the concrete's friction angle, no
-// tension and no cohesion, damped as the semi-springs are (Eq. 18). The reaction goes to the
-// face's three nodes by the interpolation weights.
+// CDEM. Every node of a live concrete block (a spring node; with BlockContactParams::particles,
+// the eroded blocks' nodes too) against every real face of any other live block: a node that has
+// crossed a face's plane, by less than the depth limit, with its projection (the interpolation
+// node) inside the face and behind the block's other real faces, gets a normal penalty spring
+// along the face normal, Coulomb friction with the concrete's friction angle, no tension and no
+// cohesion, damped as the semi-springs are (Eq. 18). The reaction goes to the face's three nodes
+// by the interpolation weights. docs/model.md ("Contact between the blocks") has the equations.
 //
 // Real faces: the free faces of the target, the faces of a virtual surface with a broken pair,
 // and so the faces that erosion exposes (an eroded block's pairs are broken). The faces on the
@@ -15,20 +16,17 @@
 // - a node and the face across its own node pair: while the pair is paired (intact, or broken
 //   and within reach of its partner) the pair's law is their contact (semi_spring.hpp); once the
 //   pair has separated (open and moved apart), this contact takes over, from zero force;
-// - a node and a face with a corner at the node's own mesh vertex (every block has its own copy
-//   of a vertex): while the node is within the corner radius R_v (the search tolerance) of the
-//   face's own copy of that vertex, a penetration of the face there is at most R_v deep and the
-//   node is not tested; beyond R_v it is.
+// - a live node and a face with a corner at the node's own mesh vertex (every block has its own
+//   copy of a vertex): not tested (the face neighbours' pairs act there); a particle is, once it
+//   is the corner radius R_v from the face's copy of that vertex.
 //
-// Broad phase: a Verlet list of (node, face) candidates over a uniform cell grid, rebuilt when
-// the bound on any node's travel since the build reaches the margin; faces that become real
-// between builds are added to the list at once. The copies of a vertex that all lie within
-// (R_v - margin) / 2 of one another enter the grid as one item, so the many coincident copies
-// of an intact vertex cost one test per face instead of one per copy. The forces do not depend
-// on the list (it holds every pair the narrow phase can accept) and are summed in the order of
-// (node, face): the same bits for any thread count and any list history.
+// Broad phase: a Verlet list of (live node, real face) candidates over a uniform cell grid of the
+// vertices (the box of their live copies), rebuilt when the bound on any live node's travel since
+// the build reaches the margin; faces that become real between builds are added at once. The
+// particles, which move fast, keep lists of their own from a grid of the real faces. The forces
+// do not depend on the lists (they hold every pair the narrow phase can accept) and are summed in
+// the order of (node, block): the same bits for any thread count and any list history.
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 namespace cdem {
@@ -36,7 +34,7 @@ namespace cdem {
 struct Model;
 
 struct BlockContactParams {
-  double tolerance = 1e-4;   ///< m: the search tolerance (corner radius R_v; depth limit 2 R_v)
+  double tolerance = 1e-4;   ///< m: the search tolerance (the depth limit is 2 tol; R_v at least tol)
   double tan_phi = 0;        ///< Coulomb friction of the faces (the concrete's friction angle)
   double beta = 0;           ///< s: stiffness damping of the contact spring (beta / spring factor)
   double spring_factor = 100;///< the semi-springs' factor (free faces' stiffness)
@@ -54,10 +52,9 @@ class BlockContact {
   /// Adds the contact forces for positions x0 + u and velocities v to f. sp_broken: the node
   /// pairs' flags (0 intact, 1 broken, 2 separated), alive: per element; drift_live: a bound on
   /// how far any node of a live block has moved along any axis since the start (Solver). keys,
-  /// vals: the
-  /// contacts of the last step, in and out (SolverState): node << 32 | block, ascending, and 4
-  /// values each, the offset (m) and the friction force (N, 3). Returns the friction work;
-  /// damping_work(), energy() after.
+  /// vals: the contacts of the last step, in and out (SolverState): node << 32 | block,
+  /// ascending, and 4 values each, the offset (m) and the friction force (N, 3). Returns the
+  /// friction work; damping_work(), energy() after.
   double apply(const double* x0, const double* u, const double* v, const std::uint8_t* sp_broken,
                const std::uint8_t* alive, double dt, double drift_live, double* f,
                std::vector<std::int64_t>& keys,
@@ -72,7 +69,7 @@ class BlockContact {
   /// penetration, and the wall seconds of the builds (and additions) and of the narrow phase.
   struct Stats {
     double mean_list = 0, max_pen = 0, build_s = 0, narrow_s = 0, forces_s = 0, full_build_s = 0;
-    double mean_verlet = 0, mean_corner = 0;  ///< the Verlet list's and the corner and particle lists' share
+    double mean_verlet = 0, mean_particle = 0;  ///< of mean_list: the Verlet list's, the particles'
     std::int64_t max_active = 0, builds = 0, steps = 0;
   };
   Stats stats() const;
@@ -125,7 +122,7 @@ class BlockContact {
   std::vector<std::int32_t> node_vs_;     ///< 3 per concrete node: (s << 2 | k) of its pairs, -1
   double radius_ = 0, margin_ = 0, depth_ = 0;
 
-  // The grid of items (a compact vertex: -1 - vertex; a node: its index), built with the list.
+  // The grid of items, built with the list.
   double lo_[3] = {0, 0, 0}, cell_ = 1;
   int dims_[3] = {1, 1, 1};
   std::vector<std::int32_t> cell_start_, cell_items_, item_cell_;
@@ -163,7 +160,7 @@ class BlockContact {
   double energy_ = 0, damping_work_ = 0, max_pen_ = 0;
   std::int64_t active_ = 0;
   double list_sum_ = 0, max_pen_run_ = 0, build_s_ = 0, narrow_s_ = 0, forces_s_ = 0, full_build_s_ = 0;
-  double verlet_sum_ = 0, corner_sum_ = 0;
+  double verlet_sum_ = 0, particle_sum_ = 0;
   std::int64_t steps_ = 0, max_active_run_ = 0;
 
 
