@@ -43,7 +43,7 @@ void BlockContact::setup(const Model& m, const std::vector<double>& vol, const B
   require(p.tolerance > 0, "block contact: the search tolerance must be positive");
   face_nodes_.resize(3 * nf);
   face_vs_.assign(nf, -1);
-  k_face_.assign(nf, 0.0);
+  std::vector<double> k_face(nf, 0.0);  // per face: the normal stiffness of its contact spring
   vs_faces_.assign(2 * nvs_, -1);
   const double M = m.concrete.p_modulus();
   shear_ratio_ = m.concrete.shear() / M;
@@ -71,7 +71,7 @@ void BlockContact::setup(const Model& m, const std::vector<double>& vol, const B
       const double area = 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
       // A free face's spring as a virtual surface's would be (semi_spring.hpp, spring_stiffness):
       // f (K + 4G/3) / h A / 3 with h = 3 V / A the block's height over the face.
-      k_face_[f] = p.spring_factor * M * area * area / (9.0 * vol[e]);
+      k_face[f] = p.spring_factor * M * area * area / (9.0 * vol[e]);
       double lo = 0, hi = 0, mx = 0;
       for (int i = 0; i < 3; ++i) {
         lo = std::min({a[i], b[i], c[i]});
@@ -94,7 +94,7 @@ void BlockContact::setup(const Model& m, const std::vector<double>& vol, const B
       const std::size_t f = local_face(&m.vs_nodes[6 * s + side], 2, e);
       face_vs_[f] = static_cast<std::int32_t>(s);
       vs_faces_[2 * s + side] = static_cast<std::int32_t>(f);
-      k_face_[f] = m.vs_kn[s];  // the pair's own stiffness: a crack face meets what it met bonded
+      k_face[f] = m.vs_kn[s];  // the pair's own stiffness: a crack face meets what it met bonded
     }
   for (std::size_t sf = 0; sf < m.num_sym(); ++sf) {
     const std::int32_t e = m.sym_nodes[3 * sf] / 4;
@@ -102,13 +102,13 @@ void BlockContact::setup(const Model& m, const std::vector<double>& vol, const B
   }
   // Each face pair in contact is seen from both sides (the nodes of each against the faces of the
   // other): half the pair's stiffness on each side gives the pair's in all.
-  for (double& k : k_face_) k *= 0.5;
+  for (double& k : k_face) k *= 0.5;
   // One stiffness per target block, the mean of its faces': the penetration of a convex block
   // (the depth below its nearest real face) is continuous as the nearest face changes, and so is
   // 1/2 k pen^2.
   k_block_.resize(nce_);
   for (std::size_t e = 0; e < nce_; ++e)
-    k_block_[e] = 0.25 * (k_face_[4 * e] + k_face_[4 * e + 1] + k_face_[4 * e + 2] + k_face_[4 * e + 3]);
+    k_block_[e] = 0.25 * (k_face[4 * e] + k_face[4 * e + 1] + k_face[4 * e + 2] + k_face[4 * e + 3]);
 
   // Vertices and their copies; the pairs of every node.
   node_vertex_.assign(m.node_orig.begin(), m.node_orig.begin() + static_cast<std::ptrdiff_t>(ncn));
@@ -166,7 +166,6 @@ void BlockContact::setup(const Model& m, const std::vector<double>& vol, const B
 
 BlockContact::Stats BlockContact::stats() const {
   Stats s;
-  s.mean_list = steps_ ? list_sum_ / static_cast<double>(steps_) : 0.0;
   s.max_pen = max_pen_run_;
   s.build_s = build_s_;
   s.narrow_s = narrow_s_;
@@ -494,15 +493,12 @@ double BlockContact::apply(const double* x0, const double* u, const double* v, c
   if (face_nodes_.empty()) return 0.0;
   const double t0 = now_s();
   // Blocks eroded since the last step: their nodes are particles from now on.
-  new_particles_.clear();
-  for (std::size_t e = 0; e < nce_; ++e)
-    if (was_alive_[e] && !alive[e] && p_.particles) {
-      was_alive_[e] = 0;
-      for (int k = 0; k < 4; ++k) {
-        particles_.push_back(static_cast<std::int32_t>(4 * e + k));
-        new_particles_.push_back(static_cast<std::int32_t>(4 * e + k));
+  if (p_.particles)
+    for (std::size_t e = 0; e < nce_; ++e)
+      if (was_alive_[e] && !alive[e]) {
+        was_alive_[e] = 0;
+        for (int k = 0; k < 4; ++k) particles_.push_back(static_cast<std::int32_t>(4 * e + k));
       }
-    }
   // Faces that became real since the last step (a pair broke, a neighbour eroded). The flags are
   // compared with their copy of the last step 8 bytes at a time: most steps break no pair.
   new_real_.clear();
@@ -606,7 +602,6 @@ double BlockContact::apply(const double* x0, const double* u, const double* v, c
   for (int t = 0; t < nt; ++t) hits_.insert(hits_.end(), tl_[t].begin(), tl_[t].end());
   verlet_sum_ += static_cast<double>(nl);
   particle_sum_ += static_cast<double>(ncand);
-  const std::int64_t L = nl + ncand;
   const double t2 = now_s();
   // The active contacts, one per (node, block), in that order: forces, friction and energies
   // summed in an order that no thread count or list history changes.
@@ -672,7 +667,6 @@ double BlockContact::apply(const double* x0, const double* u, const double* v, c
   narrow_s_ += t2 - t1;
   forces_s_ += t3 - t2;
   ++steps_;
-  list_sum_ += static_cast<double>(L);
   max_active_run_ = std::max(max_active_run_, active_);
   max_pen_run_ = std::max(max_pen_run_, max_pen_);
   return friction_work;

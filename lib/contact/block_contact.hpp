@@ -64,21 +64,14 @@ class BlockContact {
   double damping_work() const { return damping_work_; }
   std::int64_t active() const { return active_; }
   double max_penetration() const { return max_pen_; }
-  std::int64_t list_builds() const { return builds_; }
-  /// Since setup: the list's mean length per step, the most contacts in a step, the deepest
+  /// Since setup: the mean candidates a step, the most contacts in a step, the deepest
   /// penetration, and the wall seconds of the builds (and additions) and of the narrow phase.
   struct Stats {
-    double mean_list = 0, max_pen = 0, build_s = 0, narrow_s = 0, forces_s = 0, full_build_s = 0;
-    double mean_verlet = 0, mean_particle = 0;  ///< of mean_list: the Verlet list's, the particles'
+    double max_pen = 0, build_s = 0, narrow_s = 0, forces_s = 0, full_build_s = 0;
+    double mean_verlet = 0, mean_particle = 0;  ///< candidates a step: the Verlet list's, the particles'
     std::int64_t max_active = 0, builds = 0, steps = 0;
   };
   Stats stats() const;
-  std::size_t list_size() const { return list_.size(); }
-  /// Normal stiffness of a face's contact spring and of a node inside a block, N/m.
-  double face_stiffness(std::int64_t face) const { return k_face_[face]; }
-  double block_stiffness(std::int64_t block) const { return k_block_[block]; }
-  /// Face index 4 e + q: the face of element e opposite its local node q; its nodes, outward.
-  const std::int32_t* face_nodes(std::int64_t face) const { return &face_nodes_[3 * face]; }
 
  private:
   struct Entry {
@@ -114,7 +107,6 @@ class BlockContact {
   std::vector<std::int32_t> face_nodes_;  ///< 3 per face, outward
   std::vector<std::int32_t> face_vs_;     ///< per face: its virtual surface, -1 free, -2 symmetry
   std::vector<std::int32_t> vs_faces_;    ///< 2 per virtual surface: its faces (sides a, b)
-  std::vector<double> k_face_;            ///< per face: normal stiffness, N/m
   std::vector<double> k_block_;           ///< per block: the contact stiffness of a node in it, N/m
   double shear_ratio_ = 0;                ///< k_t / k_n = G / (K + 4G/3)
   std::vector<std::int32_t> node_vertex_;        ///< per concrete node: its mesh vertex
@@ -134,7 +126,6 @@ class BlockContact {
   std::vector<std::int32_t> new_real_;   ///< this step's new real faces
   std::vector<std::vector<Hit>> tl_;     ///< per thread: its hits of the step
   std::vector<Hit> hits_;                ///< the step's contacts, in (node, face) order
-  std::vector<std::int32_t> new_particles_;
   std::vector<double> face_box_;         ///< 6 per face: its box at the build (real faces)
   // Per particle: its faces (from the face grid), the position they were found from, valid.
   std::vector<std::vector<std::int32_t>> part_faces_;
@@ -159,7 +150,7 @@ class BlockContact {
   std::vector<double> new_vals_;
   double energy_ = 0, damping_work_ = 0, max_pen_ = 0;
   std::int64_t active_ = 0;
-  double list_sum_ = 0, max_pen_run_ = 0, build_s_ = 0, narrow_s_ = 0, forces_s_ = 0, full_build_s_ = 0;
+  double max_pen_run_ = 0, build_s_ = 0, narrow_s_ = 0, forces_s_ = 0, full_build_s_ = 0;
   double verlet_sum_ = 0, particle_sum_ = 0;
   std::int64_t steps_ = 0, max_active_run_ = 0;
 

@@ -373,7 +373,7 @@ RunSummary run_model(const Model& model, const RunParams& params, const std::str
     std::snprintf(buf, sizeof buf,
                   "builds=%lld mean_candidates=%.0f (list %.0f, particles %.0f) max_active=%lld "
                   "max_penetration_m=%.3e search_s=%.2f (builds %.2f) narrow_s=%.2f forces_s=%.2f",
-                  static_cast<long long>(bs.builds), bs.mean_list, bs.mean_verlet, bs.mean_particle,
+                  static_cast<long long>(bs.builds), bs.mean_verlet + bs.mean_particle, bs.mean_verlet, bs.mean_particle,
                   static_cast<long long>(bs.max_active), bs.max_pen, bs.build_s, bs.full_build_s, bs.narrow_s,
                   bs.forces_s);
     sum.block_contact = buf;

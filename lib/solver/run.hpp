@@ -23,8 +23,8 @@ struct RunSummary {
   /// Per step of this part: concrete elements through element_kernel, node pairs through
   /// semi_spring_step (Solver::scalar_counts), "elements=value pairs=value".
   std::string scalar_paths;
-  /// The block contact (contact/block_contact.hpp) over this part: "builds=... mean_list=...
-  /// max_active=... max_penetration_m=... build_s=... narrow_s=... forces_s=...".
+  /// The block contact (contact/block_contact.hpp) over this part: "builds=... mean_candidates=...
+  /// max_active=... max_penetration_m=... search_s=... narrow_s=... forces_s=...".
   std::string block_contact;
 };
 
