@@ -369,7 +369,7 @@ double ProjectileContact::apply_ogive(const double* x0, const double* u, const d
     const double vn = vr[0] * n[0] + vr[1] * n[1] + vr[2] * n[2];
     // The contact spring is damped like every spring of the model (Eq. 18: beta k times the
     // relative velocity); the total never pulls (a contact carries no tension).
-    const double Fd = std::max(-k * pen, -beta * k * vn);
+    const double Fd = std::max(-k * pen, -(p_.node_beta.empty() ? beta : p_.node_beta[s]) * k * vn);
     const double Fn = k * pen + Fd;
     damp_work -= Fd * vn * dt;
     double F[3] = {Fn * n[0], Fn * n[1], Fn * n[2]};

@@ -20,6 +20,9 @@ struct ContactParams {
   double friction = 0.0;    ///< Coulomb coefficient
   double max_depth = 0.0;   ///< m: deepest penetration still pushed out (set from the mesh)
   double beta = 0.0;        ///< s: stiffness damping of the normal contact spring (Eq. 18), ogive contact
+  /// Per slave node (ogive contact): its spring's own damping, s, in place of beta where not
+  /// empty (a damping ratio zeta of the node's mass on its spring: 2 zeta sqrt(m / k)).
+  std::vector<double> node_beta;
 };
 
 class ProjectileContact {

@@ -2,7 +2,7 @@
 # at run time where the CPU has it; no FMA contraction (bit-identical to the scalar loop), and
 # sqrt without errno so that it stays a vector instruction.
 target_sources(cdem PRIVATE solver.cpp run.cpp options.cpp fiber_coupling.cpp spring_gather.cpp erosion_bound.cpp
-                            ownership.cpp balance.cpp)
+                            ownership.cpp balance.cpp rate_strength.cpp)
 # solver.cpp: sqrt without errno (errno is never read), so that the spring kernel's closed-crack
 # branch (springs_intact) stays a vector loop: with errno, GCC guards each sqrt with a branch.
 # -Wno-psabi: the element pass's 4-double helpers return vectors; they are inlined into its clones.

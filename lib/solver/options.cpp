@@ -33,6 +33,17 @@ void add_run_options(CLI::App& app, RunParams& p) {
   app.add_flag("--rigid-projectile", p.rigid_projectile, "The projectile as a rigid body (translation along z)");
   app.add_flag("!--elastic", p.plastic, "Concrete elements linear elastic (no Mohr-Coulomb)");
   app.add_flag("!--unbreakable", p.breakable, "Semi-springs never fail");
+  app.add_option("--contact-damping-ratio", p.contact_damping_ratio,
+                 "Projectile contact: each node's spring damped at this ratio of critical (0: --contact-beta)")
+      ->capture_default_str()->check(CLI::Range(0.0, 10.0));
+  app.add_flag("--rate-tension", p.rate_tension,
+               "Virtual surfaces' tensile strength times the dynamic increase factor of their strain rate (Malvar-Ross)");
+  app.add_option("--rate-time", p.rate_time, "Time constant of the faces' mean strain rate, s")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--rate-every", p.rate_every, "Steps between updates of the faces' strain rate")
+      ->capture_default_str()->check(CLI::Range(1, 1000));
+  app.add_option("--rate-cap", p.rate_cap, "Strain rate beyond which the factor stops growing, 1/s (0: none)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
   app.add_flag("!--equal-shares", p.balance,
                "Equal thread shares of every phase (default: each phase's shares follow the threads' measured speed)");
   app.add_option("--history-every", p.history_every, "Steps between history rows")->capture_default_str();

@@ -20,12 +20,12 @@ namespace cdem {
 
 namespace {
 
-constexpr int kCols = 22;
+constexpr int kCols = 23;
 const char* kColumns =
     "t,depth,velocity,kinetic,elastic,spring,contact,plastic,damping,interface,friction,"
     "energy_error,broken_springs,crack_faces,eroded,contacts,max_penetration,"
-    "fibers_pulled_out,fiber_segments_broken,fibers_released,block_contacts,block_max_penetration";
-const char* kUnits = "s,m,m/s,J,J,J,J,J,J,J,J,1,1,1,1,1,m,1,1,1,1,m";
+    "fibers_pulled_out,fiber_segments_broken,fibers_released,block_contacts,block_max_penetration,erosion";
+const char* kUnits = "s,m,m/s,J,J,J,J,J,J,J,J,1,1,1,1,1,m,1,1,1,1,m,J";
 
 struct Recorder {
   std::vector<double> history;      // kCols per row
@@ -53,7 +53,7 @@ void record_row(const Solver& s, Recorder& r) {
                              static_cast<double>(s.fibers().broken_segments()),
                              static_cast<double>(s.fibers().released()),
                              static_cast<double>(s.block_contact().active()),
-                             s.block_contact().max_penetration()};
+                             s.block_contact().max_penetration(), e.erosion};
   r.history.insert(r.history.end(), row, row + kCols);
 }
 
@@ -96,6 +96,8 @@ void write_state(h5::File& f, const std::string& g, const SolverState& st) {
   f.write(g + "/contact_fs", st.contact_fs, 3);
   f.write(g + "/block_keys", st.block_keys);
   f.write(g + "/block_vals", st.block_vals, 4);
+  f.write(g + "/face_eps", st.face_eps);
+  f.write(g + "/face_rate", st.face_rate);
   f.set_attr(g, "step", st.step);
   f.set_attr(g, "time", st.time);
 }
@@ -130,6 +132,10 @@ void read_state(const h5::File& f, const std::string& g, SolverState& st) {
   st.block_vals = f.read<double>(g + "/block_vals");
   if (st.block_vals.size() != 4 * st.block_keys.size() || !std::is_sorted(st.block_keys.begin(), st.block_keys.end()))
     throw InputError(f.path() + ": checkpoint's block contacts are not a sorted table of 4 values each");
+  if (f.has(g + "/face_rate")) {
+    read_same(f, g + "/face_eps", st.face_eps);
+    read_same(f, g + "/face_rate", st.face_rate);
+  }
   st.step = f.attr_int(g, "step");
   st.time = f.attr_double(g, "time");
 }

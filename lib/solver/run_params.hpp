@@ -22,6 +22,9 @@ struct RunParams {
   /// Stiffness damping of the contact springs, s; < 0: beta / contact_factor, i.e. beta times
   /// the element stiffness the penalty is inherited from (as the semi-springs: beta / spring factor).
   double contact_beta = -1.0;
+  /// If > 0: the projectile contact's spring of each node damped at this ratio of its critical
+  /// damping with the node's mass (in place of contact_beta).
+  double contact_damping_ratio = 0.0;
   /// Contact between the concrete blocks' real surfaces (contact/block_contact.hpp): fragments and
   /// eroded particles meet the faces of the other blocks. false: only the semi-springs' partners.
   bool block_contact = true;
@@ -36,6 +39,12 @@ struct RunParams {
   bool rigid_projectile = false; ///< the projectile as a rigid body (translation along z only)
   bool plastic = true;            ///< concrete elements Mohr-Coulomb (false: elastic)
   bool breakable = true;          ///< virtual-surface springs may fail (false: unbreakable)
+  /// The virtual surfaces' tensile strength rises with their strain rate (Eq. 16's T(t);
+  /// solver/rate_strength.hpp, material/dynamic_increase.hpp).
+  bool rate_tension = false;
+  double rate_time = 1e-6;        ///< s, time constant of the faces' mean strain rate
+  int rate_every = 20;            ///< steps between updates of the faces' strain rate
+  double rate_cap = 0.0;          ///< 1/s, the factor stops growing beyond this rate (0: never)
   std::int64_t history_every = 100;   ///< steps between history rows
   double frame_interval = 5e-5;       ///< s between displacement frames (0: only the last)
   std::int64_t checkpoint_every = 0;  ///< steps between checkpoints (0: none)

@@ -681,6 +681,14 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
     cp.friction = p_.contact_friction;
     cp.max_depth = std::max(10 * p_.contact_tolerance, 0.5 * lmin);
     cp.beta = p_.contact_beta >= 0 ? p_.contact_beta : p_.beta / p_.contact_factor;
+    if (p_.contact_damping_ratio > 0) {
+      // The penalty is a constraint, not a material: its own oscillation with the node's mass is
+      // damped at the ratio zeta (1: critically, no rebound off the spring), so that what
+      // rebounds is the blocks' elasticity (docs/model.md).
+      cp.node_beta.resize(slaves.size());
+      for (std::size_t i = 0; i < slaves.size(); ++i)
+        cp.node_beta[i] = 2.0 * p_.contact_damping_ratio * std::sqrt(m_.mass[slaves[i]] / k[i]);
+    }
     const bool ogive_ok = p_.rigid_projectile && m_.mesh.shape.ogive && !proj_nodes_.empty();
     require(p_.contact_surface != "ogive" || ogive_ok,
             "--contact-surface ogive needs a rigid projectile (--rigid-projectile) meshed by cdem-mesh");
@@ -747,6 +755,18 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
   fibers_.setup(m_, p_.beta);
   dt_stable_ = estimate_dt();
   dt_ = p_.dt > 0 ? p_.dt : p_.dt_safety * dt_stable_;
+  s_.face_eps.assign(m_.num_vs() + m_.num_sym(), 0.0);
+  s_.face_rate.assign(m_.num_vs() + m_.num_sym(), 0.0);
+  if (p_.rate_tension && m_.num_concrete_elems > 0) {
+    RateStrengthParams rp;
+    rp.every = p_.rate_every;
+    rp.time = p_.rate_time;
+    // f_c = 2 C sqrt(N_phi), the uniaxial compressive strength of the elements' Mohr-Coulomb.
+    const double phi = m_.concrete.friction_deg * M_PI / 180.0;
+    rp.dif = TensileDif::for_strength(2.0 * m_.concrete.cohesion * std::cos(phi) / (1.0 - std::sin(phi)), p_.rate_cap);
+    const std::size_t npr = 3 * m_.num_vs();
+    rate_.setup(m_, rp, dt_, pair_const_.data() + 2 * npr, sym_const_.data() + 1, 2);
+  }
 }
 
 double Solver::estimate_dt() {
@@ -921,8 +941,12 @@ void Solver::step() {
         std::fill(dof_live_.begin() + static_cast<std::ptrdiff_t>(12 * e),
                   dof_live_.begin() + static_cast<std::ptrdiff_t>(12 * e + 12), 0);
       }
+    // The faces' strengths follow from their mean strain rates (state).
+    if (rate_.active()) rate_.apply(s_.face_rate.data(), ownership().nt);
     synced_ = true;
   }
+  if (rate_.active() && s_.step % rate_.every() == 0)
+    rate_.advance(s_.u.data(), s_.face_eps.data(), s_.face_rate.data(), ownership().nt);
   std::fill(work_local_.begin(), work_local_.end(), 0.0);
   using clock = std::chrono::steady_clock;
   auto t0 = clock::now();
@@ -1062,10 +1086,20 @@ void Solver::separate_eroded() {
   // force, since a closed pair's fn = kn (-dn) is the intact pair's), so the particles still push
   // on the faces they were bonded to, and the block contact takes them over where the pairs
   // separate. Pairs between two eroded elements are separated (particles do not meet particles).
+  // The strain energy that leaves with the block (its elements' and what its pairs release) is
+  // booked as erosion's, not as plasticity's or the interface's (Energy::erosion). Serial, in the
+  // elements' order: the same sums for any thread count.
   const std::size_t nvs = m_.num_vs();
+  auto pair_energy = [&](std::size_t p) {
+    const double kn = m_.vs_kn[p / 3], ks = m_.vs_ks[p / 3];
+    const double fs[3] = {s_.sp_fs[p], s_.sp_fs[3 * nvs + p], s_.sp_fs[6 * nvs + p]};
+    return 0.5 * (s_.sp_fn[p] * s_.sp_fn[p] / kn + (fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]) / ks);
+  };
+  double lost_blocks = 0, lost_springs = 0;
   for (std::size_t e = 0; e < m_.num_concrete_elems; ++e) {
     if (s_.alive[e] || eroded_done_[e]) continue;
     eroded_done_[e] = 1;
+    lost_blocks += elastic_energy(&s_.sig[6 * e], K_c_, G_c_) * elem_v0_[e];
     std::fill(dof_live_.begin() + static_cast<std::ptrdiff_t>(12 * e), dof_live_.begin() + static_cast<std::ptrdiff_t>(12 * e + 12), 0);
     for (std::int32_t q = elem_vs_start_[e]; q < elem_vs_start_[e + 1]; ++q) {
       const std::int32_t code = elem_vs_[q];
@@ -1075,6 +1109,7 @@ void Solver::separate_eroded() {
         const bool live_partner = s_.alive[other] != 0;
         for (int k = 0; k < 3; ++k) {
           const std::size_t p = 3 * static_cast<std::size_t>(code) + k;
+          lost_springs += pair_energy(p);
           if (live_partner && s_.sp_broken[p] != 2) {
             if (s_.sp_broken[p] == 0 && s_.sp_fn[p] < 0) s_.sp_fn[p] = 0.0;  // no tension across a crack
             s_.sp_broken[p] = 1;
@@ -1083,17 +1118,23 @@ void Solver::separate_eroded() {
             s_.sp_fn[p] = 0.0;
             for (int i = 0; i < 3; ++i) s_.sp_fs[i * 3 * nvs + p] = 0.0;
           }
+          lost_springs -= pair_energy(p);
         }
       } else {
         // Broken, but still held off the plane by its mirror image (symmetry_forces).
         const std::int32_t sf = -code - 1;
         for (int k = 0; k < 3; ++k) {
-          if (!s_.sym_broken[3 * sf + k]) s_.sym_fn[3 * sf + k] = 0.0;
-          s_.sym_broken[3 * sf + k] = 1;
+          const std::size_t p = 3 * sf + k;
+          lost_springs += 0.25 * s_.sym_fn[p] * s_.sym_fn[p] / m_.sym_kn[sf];  // this quarter's half
+          if (!s_.sym_broken[p]) s_.sym_fn[p] = 0.0;
+          s_.sym_broken[p] = 1;
+          lost_springs -= 0.25 * s_.sym_fn[p] * s_.sym_fn[p] / m_.sym_kn[sf];
         }
       }
     }
   }
+  work_local_[kWorkEroded] += lost_blocks + lost_springs;
+  work_local_[kWorkSpring] -= lost_springs;  // stored energy removed, not work dissipated by the interface
 }
 
 void Solver::spring_forces() {
@@ -1402,7 +1443,8 @@ Energy Solver::energy() const {
   for (std::size_t p = 0; p < 3 * m_.num_sym(); ++p)
     en.spring += 0.25 * s_.sym_fn[p] * s_.sym_fn[p] / m_.sym_kn[p / 3];  // this quarter's half
   en.contact = contact_.energy() + blocks_.energy();
-  en.plastic = s_.work[kWorkElem] - en.elastic;
+  en.erosion = s_.work[kWorkEroded];
+  en.plastic = s_.work[kWorkElem] - en.elastic - en.erosion;
   en.damping = s_.work[kWorkDamp];
   en.interface = s_.work[kWorkSpring] - en.spring;
   en.friction = s_.work[kWorkFriction];

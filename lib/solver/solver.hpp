@@ -19,6 +19,7 @@
 #include "solver/fiber_coupling.hpp"
 #include "solver/balance.hpp"
 #include "solver/ownership.hpp"
+#include "solver/rate_strength.hpp"
 #include "solver/run_params.hpp"
 
 namespace cdem {
@@ -29,13 +30,16 @@ struct Energy {
   double elastic = 0;      ///< strain energy stored in the elements
   double spring = 0;       ///< energy stored in the semi-springs
   double contact = 0;      ///< energy stored in the contact penalty springs
-  double plastic = 0;      ///< work dissipated by element plasticity (and eroded elements)
+  double plastic = 0;      ///< work dissipated by element plasticity
   double damping = 0;      ///< work dissipated by stiffness damping (Eq. 18)
   double interface = 0;    ///< work dissipated by spring breakage and slip
   double friction = 0;     ///< work dissipated by contact friction
   double fiber = 0;        ///< fibres: kinetic + stored energy + work dissipated by pull-out and breakage
+  /// Strain energy removed with the eroded blocks: theirs, and their pairs' springs' where
+  /// erosion released them (Solver::separate_eroded).
+  double erosion = 0;
   double total() const {
-    return kinetic + elastic + spring + contact + plastic + damping + interface + friction + fiber;
+    return kinetic + elastic + spring + contact + plastic + damping + interface + friction + fiber + erosion;
   }
 };
 
@@ -61,6 +65,9 @@ struct SolverState {
   /// values each (the penetration offset, the friction force).
   std::vector<std::int64_t> block_keys;
   std::vector<double> block_vals;
+  /// Per face (virtual surfaces, then symmetry faces): the normal strain across it at the last
+  /// update and the mean of its rate (solver/rate_strength.hpp; zeros without --rate-tension).
+  std::vector<double> face_eps, face_rate;
 };
 
 class Solver {
@@ -99,7 +106,7 @@ class Solver {
   const std::array<double, kPhaseCount>& phase_seconds() const { return phase_s_; }
   static const char* phase_name(int p);
 
-  enum Work { kWorkElem, kWorkDamp, kWorkSpring, kWorkContact, kWorkFriction, kWorkFiber, kWorkCount };
+  enum Work { kWorkElem, kWorkDamp, kWorkSpring, kWorkContact, kWorkFriction, kWorkFiber, kWorkEroded, kWorkCount };
 
   /// How often step() took the scalar paths since this solver was made (not checkpointed): [0]
   /// concrete elements through element_kernel (yielding, or too close to yield for the vector
@@ -184,6 +191,7 @@ class Solver {
   MohrCoulomb mc_;
   ProjectileContact contact_;
   BlockContact blocks_;
+  RateStrength rate_;  ///< the faces' rate-dependent tensile strength (RunParams::rate_tension)
   FiberCoupling fibers_;
   std::array<double, kPhaseCount> phase_s_{};
   Ownership own_;  ///< ownership(): the threads' ranges, for own_.nt threads

@@ -1,10 +1,12 @@
 // Two bonded blocks (tetrahedra sharing a face) under prescribed rigid motions: pulled apart the
 // virtual surface breaks at T A (Eq. 16, 1); pressed together and sheared it slips at
-// C A + F_n tan(phi) (Eq. 16, 2), within 1 %.
+// C A + F_n tan(phi) (Eq. 16, 2), within 1 %; pulled apart at a strain rate with the
+// rate-dependent strength on, it breaks at T A DIF(rate) (material/dynamic_increase.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "material/dynamic_increase.hpp"
 #include "model/model.hpp"
 #include "solver/solver.hpp"
 #include "table1.hpp"
@@ -71,6 +73,99 @@ TEST(VirtualSurface, PulledApartBreaksAtTA) {
   }
   EXPECT_EQ(s.state().sp_fn[0], 0.0);
   EXPECT_GT(s.state().sp_dn[0], dn0);
+}
+
+TEST(VirtualSurface, PulledApartFastBreaksAtTATimesTheRateFactor) {
+  // The blocks' centroids lie a / 4 on either side of the face, a / 2 apart: moving apart at
+  // +-w they strain the face at 4 w / a. At 1 / s and 10 / s the face breaks at T A DIF.
+  // Rigid blocks put all the opening into the stiff springs, which reach the strength in
+  // t_f = (T A DIF / 3 kn) / 2 w; the step (t_f / 4000) and the running mean's time (t_f / 50)
+  // are scaled to it, so that the force rises by 1/4000 of the strength a step and the mean
+  // rate has settled long before.
+  const double fc = 2.0 * kConcrete.cohesion * std::cos(kConcrete.friction_deg * M_PI / 180.0) /
+                    (1.0 - std::sin(kConcrete.friction_deg * M_PI / 180.0));
+  const TensileDif dif = TensileDif::for_strength(fc);
+  for (double rate : {1.0, 10.0}) {
+    Model m = two_blocks();
+    const double a = 0.01, w = rate * a / 4;
+    const double F = kConcrete.tension * m.vs_area[0] * dif(rate), t_f = F / 3 / m.vs_kn[0] / (2 * w);
+    RunParams p;
+    p.beta = 0;
+    p.plastic = false;
+    p.rate_tension = true;
+    p.rate_every = 1;
+    p.rate_time = t_f / 50;
+    {
+      Solver probe(m, p);
+      p.dt = std::min(probe.dt(), t_f / 4000);
+    }
+    Solver s(m, p);
+    const double va[3] = {0, 0, w};
+    double peak = 0, eps_before = 0;
+    for (int k = 0; k < 8000 && !s.state().sp_broken[0]; ++k) {
+      prescribe(s, m, va);
+      eps_before = s.state().face_eps[0];
+      s.step();
+      double tension = 0;
+      for (int q = 0; q < 3; ++q) tension -= s.state().sp_fn[q];
+      peak = std::max(peak, tension);
+    }
+    ASSERT_TRUE(s.state().sp_broken[0]) << "rate " << rate;
+    EXPECT_NEAR(peak / F, 1.0, 0.01) << "rate " << rate << " /s: peak " << peak << " N, T A DIF " << F << " N";
+    // The mean rate is the rate of the face's strain, which the springs' pull between the
+    // prescriptions keeps a little below the nominal 4 w / a (by 1.2 % at 1 / s).
+    const double actual = (s.state().face_eps[0] - eps_before) / s.dt();
+    EXPECT_NEAR(s.state().face_rate[0], actual, 1e-3 * actual) << "the face's mean strain rate";
+    EXPECT_NEAR(actual, rate, 0.02 * rate);
+  }
+}
+
+TEST(VirtualSurface, SymmetryFacePulledFastBreaksAtTATimesTheRateFactor) {
+  // One block on the quarter's planes x = 0 and y = 0, moving away from x = 0 at w: its face
+  // there opens against its mirror image (by 2 w t) at a strain rate w / c_x (c_x = a / 4, its
+  // centroid's distance to the plane). Step and mean time scaled as above.
+  TetMesh mesh;
+  const double a = 0.01;
+  mesh.nodes = {0, 0, 0, a, 0, 0, 0, a, 0, 0, 0, a};
+  mesh.tets = {0, 1, 2, 3};
+  mesh.tet_part = {0};
+  ModelParams mp;
+  mp.quarter = true;
+  const Model m = build_model(mesh, kConcrete, kSteel, mp);
+  std::size_t fx = m.num_sym();
+  for (std::size_t f = 0; f < m.num_sym(); ++f)
+    if (m.sym_axis[f] == 0) fx = f;
+  ASSERT_LT(fx, m.num_sym());
+  const double fc = 2.0 * kConcrete.cohesion * std::cos(kConcrete.friction_deg * M_PI / 180.0) /
+                    (1.0 - std::sin(kConcrete.friction_deg * M_PI / 180.0));
+  const double rate = 10.0, w = rate * a / 4;
+  const double F = kConcrete.tension * m.sym_area[fx] * TensileDif::for_strength(fc)(rate);
+  const double t_f = F / 3 / m.sym_kn[fx] / (2 * w);
+  RunParams p;
+  p.beta = 0;
+  p.plastic = false;
+  p.rate_tension = true;
+  p.rate_every = 1;
+  p.rate_time = t_f / 50;
+  {
+    Solver probe(m, p);
+    p.dt = std::min(probe.dt(), t_f / 4000);
+  }
+  Solver s(m, p);
+  double peak = 0;
+  for (int k = 0; k < 8000 && !s.state().sym_broken[3 * fx]; ++k) {
+    for (int q = 0; q < 4; ++q) {
+      s.state().v[3 * q] = w;
+      s.state().v[3 * q + 1] = s.state().v[3 * q + 2] = 0;
+    }
+    s.step();
+    double tension = 0;
+    for (int q = 0; q < 3; ++q) tension -= s.state().sym_fn[3 * fx + q];
+    peak = std::max(peak, tension);
+  }
+  ASSERT_TRUE(s.state().sym_broken[3 * fx]);
+  EXPECT_NEAR(peak / F, 1.0, 0.01) << "peak " << peak << " N, T A DIF " << F << " N";
+  EXPECT_NEAR(s.state().face_rate[m.num_vs() + fx], rate, 0.01 * rate);
 }
 
 TEST(VirtualSurface, ShearedSlipsAtCAPlusFnTanPhi) {
