@@ -36,11 +36,13 @@ void add_run_options(CLI::App& app, RunParams& p) {
   app.add_option("--contact-damping-ratio", p.contact_damping_ratio,
                  "Projectile contact: each node's spring damped at this ratio of critical (0: --contact-beta)")
       ->capture_default_str()->check(CLI::Range(0.0, 10.0));
+  app.add_option("--spring-area", p.spring_area, "Contact area of a node pair's spring in Eq. 16: node (A / 3) or face (A)")
+      ->capture_default_str()->check(CLI::IsMember({"node", "face"}));
+  app.add_flag("--crushed", p.crushed,
+               "Eroded blocks stay as crushed material: a pressure when compressed, no tension or shear");
   app.add_flag("--rate-tension", p.rate_tension,
                "Virtual surfaces' tensile strength times the dynamic increase factor of their strain rate (Malvar-Ross)");
-  app.add_option("--rate-time", p.rate_time, "Time constant of the faces' mean strain rate, s")
-      ->capture_default_str()->check(CLI::PositiveNumber);
-  app.add_option("--rate-every", p.rate_every, "Steps between updates of the faces' strain rate")
+  app.add_option("--rate-every", p.rate_every, "Steps between updates of the pairs' tensile strength")
       ->capture_default_str()->check(CLI::Range(1, 1000));
   app.add_option("--rate-cap", p.rate_cap, "Strain rate beyond which the factor stops growing, 1/s (0: none)")
       ->capture_default_str()->check(CLI::NonNegativeNumber);

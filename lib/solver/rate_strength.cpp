@@ -3,91 +3,53 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/error.hpp"
-
 namespace cdem {
 
-namespace {
-
-/// Mean of block e's four node values of component i (block nodes are 4 e + k).
-inline double block_mean(const double* a, std::int64_t e, int i) {
-  const double* p = a + 12 * e + i;
-  return 0.25 * (p[0] + p[3] + p[6] + p[9]);
-}
-
-}  // namespace
-
-void RateStrength::setup(const Model& m, const RateStrengthParams& p, double dt, double* pair_ta, double* sym_ta,
+void RateStrength::setup(const Model& m, const RateStrengthParams& p, double* pair_ta, double* sym_ta,
                          int sym_stride) {
   active_ = true;
   p_ = p;
-  m_ = &m;
-  nvs_ = m.num_vs();
-  nsym_ = m.num_sym();
-  window_ = p.every * dt;
-  weight_ = p.time > 0 ? std::min(1.0, window_ / p.time) : 1.0;
   pair_ta_ = pair_ta;
   sym_ta_ = sym_ta;
   sym_stride_ = sym_stride;
-  inv_dist_.resize(nvs_ + nsym_);
-  ta0_.resize(nvs_ + nsym_);
-  for (std::size_t s = 0; s < nvs_; ++s) {
-    const std::int64_t a = m.vs_elems[2 * s], b = m.vs_elems[2 * s + 1];
-    double d = 0;
-    for (int i = 0; i < 3; ++i) d += (block_mean(m.x0.data(), b, i) - block_mean(m.x0.data(), a, i)) * m.vs_normal[3 * s + i];
-    if (!(d > 0)) throw InputError("model: the blocks of virtual surface " + std::to_string(s) + " do not lie on its two sides");
-    inv_dist_[s] = 1.0 / d;
-    ta0_[s] = pair_ta[3 * s];
-  }
-  for (std::size_t f = 0; f < nsym_; ++f) {
-    const std::int64_t e = m.sym_nodes[3 * f] / 4;
-    const double c = block_mean(m.x0.data(), e, m.sym_axis[f]);
-    if (!(c > 0)) throw InputError("model: the block of symmetry face " + std::to_string(f) + " is not inside the quarter");
-    inv_dist_[nvs_ + f] = 1.0 / c;
-    ta0_[nvs_ + f] = sym_ta[sym_stride * 3 * f];
+  nvp_ = 3 * m.num_vs();
+  const std::size_t n = nvp_ + 3 * m.num_sym();
+  inv_ae_.resize(n);
+  ta0_.resize(n);
+  t_min_.resize(n);
+  const double E = m.concrete.E, cp = std::sqrt(m.concrete.p_modulus() / m.concrete.density);
+  auto volume = [&](std::int64_t e) {  // block e's nodes are 4 e + k
+    const double* a = &m.x0[12 * e];
+    double d[3][3];
+    for (int k = 0; k < 3; ++k)
+      for (int i = 0; i < 3; ++i) d[k][i] = a[3 * (k + 1) + i] - a[i];
+    return std::fabs(d[0][0] * (d[1][1] * d[2][2] - d[1][2] * d[2][1]) - d[0][1] * (d[1][0] * d[2][2] - d[1][2] * d[2][0]) +
+                     d[0][2] * (d[1][0] * d[2][1] - d[1][1] * d[2][0])) / 6.0;
+  };
+  for (std::size_t q = 0; q < n; ++q) {
+    const bool vs = q < nvp_;
+    const std::size_t f = vs ? q / 3 : (q - nvp_) / 3;
+    const double area = vs ? m.vs_area[f] : m.sym_area[f];
+    const double V = vs ? std::min(volume(m.vs_elems[2 * f]), volume(m.vs_elems[2 * f + 1])) : volume(m.sym_nodes[3 * f] / 4);
+    inv_ae_[q] = 3.0 / (area * E);
+    ta0_[q] = vs ? pair_ta[q] : sym_ta[sym_stride * (q - nvp_)];
+    t_min_[q] = 3.0 * V / area / cp;
   }
 }
 
-void RateStrength::advance(const double* u, double* eps, double* rate, int threads) const {
-  const std::int64_t nvs = static_cast<std::int64_t>(nvs_), nf = static_cast<std::int64_t>(nvs_ + nsym_);
-  const Model& m = *m_;
-  const double w = weight_, iw = 1.0 / window_;
+void RateStrength::update(const double* sp_fn, const double* sym_fn, double t, double* t0, bool advance,
+                          int threads) const {
+  const std::int64_t nvp = static_cast<std::int64_t>(nvp_), n = static_cast<std::int64_t>(ta0_.size());
 #pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::int64_t f = 0; f < nf; ++f) {
-    double e_new;
-    if (f < nvs) {
-      const std::int64_t a = m.vs_elems[2 * f], b = m.vs_elems[2 * f + 1];
-      double d = 0;
-      for (int i = 0; i < 3; ++i) d += (block_mean(u, b, i) - block_mean(u, a, i)) * m.vs_normal[3 * f + i];
-      e_new = d * inv_dist_[f];
-    } else {
-      const std::int64_t sf = f - nvs;
-      e_new = block_mean(u, m.sym_nodes[3 * sf] / 4, m.sym_axis[sf]) * inv_dist_[f];
-    }
-    const double r = (e_new - eps[f]) * iw;
-    eps[f] = e_new;
-    rate[f] += (r - rate[f]) * w;
-  }
-  apply(rate, threads);
-}
-
-void RateStrength::apply(const double* rate, int threads) const {
-  const std::int64_t nvs = static_cast<std::int64_t>(nvs_), nf = static_cast<std::int64_t>(nvs_ + nsym_);
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::int64_t f = 0; f < nf; ++f) {
-    const double ta = ta0_[f] * p_.dif(std::max(0.0, rate[f]));
-    if (f < nvs)
-      for (int k = 0; k < 3; ++k) pair_ta_[3 * f + k] = ta;
+  for (std::int64_t q = 0; q < n; ++q) {
+    const double fn = q < nvp ? sp_fn[q] : sym_fn[q - nvp];
+    if (advance && fn >= 0) t0[q] = t;
+    const double ta = ta0_[q] * p_.dif(rate(static_cast<std::size_t>(q), fn, t, t0[q]));
+    if (q < nvp)
+      pair_ta_[q] = ta;
     else
-      for (int k = 0; k < 3; ++k) sym_ta_[sym_stride_ * (3 * (f - nvs) + k)] = ta;
+      sym_ta_[sym_stride_ * (q - nvp)] = ta;
   }
-}
-
-double RateStrength::max_factor(const double* rate, const std::uint8_t* broken) const {
-  double mx = 1.0;
-  for (std::size_t f = 0; f < nvs_; ++f)
-    if (!broken[3 * f] || !broken[3 * f + 1] || !broken[3 * f + 2]) mx = std::max(mx, p_.dif(std::max(0.0, rate[f])));
-  return mx;
 }
 
 }  // namespace cdem

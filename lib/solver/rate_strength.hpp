@@ -1,15 +1,23 @@
 #pragma once
 // The rate of the virtual surfaces' tensile strength (Eq. 16's T(t), docs/model.md "Rate of the
-// tensile strength"): each face's normal strain rate, from the two blocks it joins, sets the
-// tensile strength of its node pairs by the dynamic increase factor of material/dynamic_increase.hpp.
+// tensile strength"): each node pair's tensile strength T A / 3 rises by the dynamic increase
+// factor (material/dynamic_increase.hpp) of the rate at which the pair is being loaded.
 //
-// The strain across a face is the relative normal displacement of its two blocks' centroids over
-// their distance along the normal, eps = (u_b - u_a) . n / ((c_b - c_a) . n) (a symmetry face:
-// its block against its mirror image, u_n / c_n). Every `every` steps its rate over those steps
-// (a box filter: the stiff springs ring with a period of a few steps) enters a running mean of
-// time constant `time`; the pairs' T A / 3 becomes T A / 3 DIF(max(0, rate)). The strain and the
-// mean are state (checkpointed), and the strength follows from them alone, so that a resumed run
-// is the same bits.
+// The rate of a pair is the mean strain rate of its tension since the tension began,
+// sigma / (E (t - t0)), sigma = -F_n / (A / 3) and t0 the time the pair last went from compression
+// into tension: the rate of a uniaxial tension test that reaches the same stress in the same
+// time (the tests the factor is fitted to). The pair's own force is taken, not a strain across
+// the face: half the pairs that fail in tension on plain-1080 do so while their face's normal
+// strain (the two blocks' centroids) does not grow, opened at a corner by the blocks' rotation
+// and shear; and the mean since the onset of tension, not a running mean of the force's rate,
+// which a compression pulse just before drags below zero (measured: 81 % of the tensile failures
+// at a running mean below 0.1 / s). The clock counts from t0 plus the time a P-wave takes to cross
+// the smaller block at the face, h / c_p (h = 3 V / A): a mesh of blocks of height h resolves no
+// faster loading, and what rises faster is the ringing of the stiff springs (their period is some
+// 40 ns on plain-1080, the blocks' transit 1.4 us). Every `every` steps each pair's t0 and
+// strength are updated.
+// t0 is state (checkpointed) and the strengths follow from it and the forces alone, so that a
+// resumed run is the same bits.
 #include <cstdint>
 #include <vector>
 
@@ -20,35 +28,34 @@ namespace cdem {
 
 struct RateStrengthParams {
   int every = 20;       ///< steps between updates
-  double time = 1e-6;   ///< s, time constant of the running mean of the rate
   TensileDif dif;
 };
 
 class RateStrength {
  public:
-  /// pair_ta: the pairs' T A / 3 (3 per face, in the faces' order, stride 1); sym_ta: the
-  /// symmetry pairs' (3 per face, stride 2). Their current values are taken as the static ones.
-  void setup(const Model& m, const RateStrengthParams& p, double dt, double* pair_ta, double* sym_ta, int sym_stride);
+  /// pair_ta: the pairs' T A / 3 (3 per virtual surface, stride 1); sym_ta: the symmetry pairs'
+  /// (3 per face, stride sym_stride). Their current values are taken as the static ones.
+  void setup(const Model& m, const RateStrengthParams& p, double* pair_ta, double* sym_ta, int sym_stride);
   bool active() const { return active_; }
   int every() const { return p_.every; }
+  std::size_t num_pairs() const { return ta0_.size(); }
 
-  /// Advances every face's strain and mean rate by the displacements u, then sets the strengths.
-  /// eps and rate: nvs + nsym each (SolverState::face_eps, face_rate).
-  void advance(const double* u, double* eps, double* rate, int threads) const;
-  /// Sets the strengths from the mean rates alone (after a resume).
-  void apply(const double* rate, int threads) const;
-  /// The largest factor over the faces whose pairs are not all broken.
-  double max_factor(const double* rate, const std::uint8_t* broken) const;
+  /// At time t: the pairs in compression start their tension's clock (t0 = t), the others get
+  /// the strength of their rate (sp_fn, sym_fn: compression positive; t0: 3 (nvs + nsym),
+  /// SolverState::rate_t0). advance = false: the strengths only, t0 kept (after a resume).
+  void update(const double* sp_fn, const double* sym_fn, double t, double* t0, bool advance, int threads) const;
+  /// The rate of pair q (virtual-surface pairs, then symmetry pairs) with force fn at time t.
+  double rate(std::size_t q, double fn, double t, double t0) const {
+    return fn < 0 ? -fn * inv_ae_[q] / (t - t0 + t_min_[q]) : 0.0;
+  }
 
  private:
   bool active_ = false;
   RateStrengthParams p_;
-  double weight_ = 1;  ///< of a new rate in the running mean: min(1, every dt / time)
-  double window_ = 0;  ///< s, every dt
-  std::size_t nvs_ = 0, nsym_ = 0;
-  const Model* m_ = nullptr;
-  std::vector<double> inv_dist_;  ///< per face (virtual, then symmetry): 1 / distance of the centroids along n
-  std::vector<double> ta0_;       ///< per face: the static T A / 3 of its pairs
+  std::size_t nvp_ = 0;          ///< virtual-surface pairs (3 nvs); the symmetry pairs follow
+  std::vector<double> inv_ae_;   ///< per pair: 1 / (A / 3 E), stress rate over E per force rate
+  std::vector<double> ta0_;      ///< per pair: the static T A / 3
+  std::vector<double> t_min_;    ///< per pair: h / c_p of the smaller block at its face, s
   double* pair_ta_ = nullptr;
   double* sym_ta_ = nullptr;
   int sym_stride_ = 2;

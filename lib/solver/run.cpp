@@ -96,8 +96,8 @@ void write_state(h5::File& f, const std::string& g, const SolverState& st) {
   f.write(g + "/contact_fs", st.contact_fs, 3);
   f.write(g + "/block_keys", st.block_keys);
   f.write(g + "/block_vals", st.block_vals, 4);
-  f.write(g + "/face_eps", st.face_eps);
-  f.write(g + "/face_rate", st.face_rate);
+  f.write(g + "/rate_t0", st.rate_t0);
+  f.write(g + "/crush", st.crush, 2);
   f.set_attr(g, "step", st.step);
   f.set_attr(g, "time", st.time);
 }
@@ -132,10 +132,8 @@ void read_state(const h5::File& f, const std::string& g, SolverState& st) {
   st.block_vals = f.read<double>(g + "/block_vals");
   if (st.block_vals.size() != 4 * st.block_keys.size() || !std::is_sorted(st.block_keys.begin(), st.block_keys.end()))
     throw InputError(f.path() + ": checkpoint's block contacts are not a sorted table of 4 values each");
-  if (f.has(g + "/face_rate")) {
-    read_same(f, g + "/face_eps", st.face_eps);
-    read_same(f, g + "/face_rate", st.face_rate);
-  }
+  if (f.has(g + "/rate_t0")) read_same(f, g + "/rate_t0", st.rate_t0);
+  if (f.has(g + "/crush")) read_same(f, g + "/crush", st.crush);
   st.step = f.attr_int(g, "step");
   st.time = f.attr_double(g, "time");
 }
@@ -372,6 +370,11 @@ RunSummary run_model(const Model& model, const RunParams& params, const std::str
                   ns > 0 ? static_cast<double>(solver.scalar_counts()[0]) / ns : 0.0,
                   ns > 0 ? static_cast<double>(solver.scalar_counts()[1]) / ns : 0.0);
     sum.scalar_paths = buf;
+    const auto& fr = solver.tensile_failure_rates();
+    std::snprintf(buf, sizeof buf, "<0.1:%lld 0.1-1:%lld 1-10:%lld 10-100:%lld 100-1000:%lld >1000:%lld",
+                  static_cast<long long>(fr[0]), static_cast<long long>(fr[1]), static_cast<long long>(fr[2]),
+                  static_cast<long long>(fr[3]), static_cast<long long>(fr[4]), static_cast<long long>(fr[5]));
+    sum.tensile_failure_rates = buf;
   }
   {
     const BlockContact::Stats bs = solver.block_contact().stats();

@@ -42,8 +42,14 @@ struct RunParams {
   /// The virtual surfaces' tensile strength rises with their strain rate (Eq. 16's T(t);
   /// solver/rate_strength.hpp, material/dynamic_increase.hpp).
   bool rate_tension = false;
-  double rate_time = 1e-6;        ///< s, time constant of the faces' mean strain rate
-  int rate_every = 20;            ///< steps between updates of the faces' strain rate
+  /// An eroded block stays as crushed material: no tension, no shear, a pressure when compressed
+  /// (solver/crushed.hpp); its pairs stay as crack faces in contact. false: its nodes are particles.
+  bool crushed = false;
+  /// The contact area A-hat of a node pair's spring in Eq. 16: "node", a third of the face (a face
+  /// breaks at T A); "face", the whole face (a face breaks at 3 T A). A reading of the paper
+  /// kept for the fidelity study (docs/model.md).
+  std::string spring_area = "node";
+  int rate_every = 20;            ///< steps between updates of the pairs' tensile strength
   double rate_cap = 0.0;          ///< 1/s, the factor stops growing beyond this rate (0: never)
   std::int64_t history_every = 100;   ///< steps between history rows
   double frame_interval = 5e-5;       ///< s between displacement frames (0: only the last)

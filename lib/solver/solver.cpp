@@ -11,6 +11,7 @@
 #include "core/blend.hpp"
 #include "core/error.hpp"
 #include "solver/element_kernel.hpp"
+#include "solver/crushed.hpp"
 #include "solver/erosion_bound.hpp"
 #include "interface/semi_spring.hpp"
 #include "solver/spring_gather.hpp"
@@ -592,7 +593,7 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
     for (int q = 0; q < 6; ++q) g[q] = static_cast<std::uint32_t>(3 * m_.vs_nodes[6 * s + q]);
     g[6] = along ? g[2] : g[4];
     g[7] = along ? g[4] : g[2];
-    const double area = m_.vs_area[s] / 3.0;
+    const double area = m_.vs_area[s] / (p_.spring_area == "face" ? 1.0 : 3.0);
     const double c[5] = {m_.vs_kn[s], m_.vs_ks[s], area * m_.concrete.tension, area * m_.concrete.cohesion,
                          0.2 * std::sqrt(m_.vs_area[s])};
     for (int k = 0; k < 3; ++k)
@@ -733,7 +734,7 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
         throw InputError("model: symmetry face " + std::to_string(sf) + " has a node or axis out of range");
       sym_dof_[p] = 3 * nd + m_.sym_axis[sf];
       sym_const_[2 * p] = m_.sym_kn[sf];
-      sym_const_[2 * p + 1] = m_.concrete.tension * m_.sym_area[sf] / 3.0;
+      sym_const_[2 * p + 1] = m_.concrete.tension * m_.sym_area[sf] / (p_.spring_area == "face" ? 1.0 : 3.0);
     }
   s_.work.assign(kWorkCount, 0.0);
   s_.contact_fs.assign(3 * m_.num_concrete_nodes, 0.0);
@@ -755,17 +756,16 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
   fibers_.setup(m_, p_.beta);
   dt_stable_ = estimate_dt();
   dt_ = p_.dt > 0 ? p_.dt : p_.dt_safety * dt_stable_;
-  s_.face_eps.assign(m_.num_vs() + m_.num_sym(), 0.0);
-  s_.face_rate.assign(m_.num_vs() + m_.num_sym(), 0.0);
+  s_.rate_t0.assign(3 * (m_.num_vs() + m_.num_sym()), 0.0);
+  s_.crush.assign(2 * m_.num_concrete_elems, 0.0);
   if (p_.rate_tension && m_.num_concrete_elems > 0) {
     RateStrengthParams rp;
     rp.every = p_.rate_every;
-    rp.time = p_.rate_time;
     // f_c = 2 C sqrt(N_phi), the uniaxial compressive strength of the elements' Mohr-Coulomb.
     const double phi = m_.concrete.friction_deg * M_PI / 180.0;
     rp.dif = TensileDif::for_strength(2.0 * m_.concrete.cohesion * std::cos(phi) / (1.0 - std::sin(phi)), p_.rate_cap);
     const std::size_t npr = 3 * m_.num_vs();
-    rate_.setup(m_, rp, dt_, pair_const_.data() + 2 * npr, sym_const_.data() + 1, 2);
+    rate_.setup(m_, rp, pair_const_.data() + 2 * npr, sym_const_.data() + 1, 2);
   }
 }
 
@@ -942,11 +942,11 @@ void Solver::step() {
                   dof_live_.begin() + static_cast<std::ptrdiff_t>(12 * e + 12), 0);
       }
     // The faces' strengths follow from their mean strain rates (state).
-    if (rate_.active()) rate_.apply(s_.face_rate.data(), ownership().nt);
+    if (rate_.active()) rate_.update(s_.sp_fn.data(), s_.sym_fn.data(), s_.time, s_.rate_t0.data(), false, ownership().nt);
     synced_ = true;
   }
   if (rate_.active() && s_.step % rate_.every() == 0)
-    rate_.advance(s_.u.data(), s_.face_eps.data(), s_.face_rate.data(), ownership().nt);
+    rate_.update(s_.sp_fn.data(), s_.sym_fn.data(), s_.time, s_.rate_t0.data(), true, ownership().nt);
   std::fill(work_local_.begin(), work_local_.end(), 0.0);
   using clock = std::chrono::steady_clock;
   auto t0 = clock::now();
@@ -1021,7 +1021,18 @@ void Solver::element_forces() {
           if (!slow[e - e0]) continue;
           double* fe = f + 12 * e;  // element e owns block nodes 4e .. 4e+3
           if (!s_.alive[e]) {
-            for (int q = 0; q < 12; ++q) fe[q] = 0.0;
+            double* cr = &s_.crush[2 * e];
+            if (cr[0] > 0 && cr[1] > 0) {  // crushed material (solver/crushed.hpp)
+              const CrushedResult c = crushed_step(x0 + 12 * e, u + 12 * e, v + 12 * e, cr[0], cr[1], K_c_, beta, dt, fe);
+              if (c.removed) {
+                cr[1] = -1.0;  // removed in separate_eroded, which books its energy
+                newly_eroded = true;
+              }
+              bw[2 * b] += c.work;
+              bw[2 * b + 1] += c.damping_work;
+            } else {
+              for (int q = 0; q < 12; ++q) fe[q] = 0.0;
+            }
             continue;
           }
           ++n_scalar;
@@ -1096,17 +1107,46 @@ void Solver::separate_eroded() {
     return 0.5 * (s_.sp_fn[p] * s_.sp_fn[p] / kn + (fs[0] * fs[0] + fs[1] * fs[1] + fs[2] * fs[2]) / ks);
   };
   double lost_blocks = 0, lost_springs = 0;
+  auto block_shape = [&](std::size_t e, double X[4][3]) {
+    for (int k = 0; k < 4; ++k)
+      for (int i = 0; i < 3; ++i) X[k][i] = m_.x0[12 * e + 3 * k + i] + s_.u[12 * e + 3 * k + i];
+  };
+  if (p_.crushed)
+    for (std::size_t e = 0; e < m_.num_concrete_elems; ++e) {
+      double* cr = &s_.crush[2 * e];
+      if (cr[1] >= 0) continue;
+      // A crushed block removed (degenerate or inverted): its strain energy leaves with it.
+      double X[4][3], V;
+      block_shape(e, X);
+      max_gradient(X, &V);
+      lost_blocks += crushed_energy(V, cr[0], K_c_);
+      cr[0] = cr[1] = 0.0;
+    }
   for (std::size_t e = 0; e < m_.num_concrete_elems; ++e) {
     if (s_.alive[e] || eroded_done_[e]) continue;
     eroded_done_[e] = 1;
     lost_blocks += elastic_energy(&s_.sig[6 * e], K_c_, G_c_) * elem_v0_[e];
+    if (p_.crushed) {
+      // It stays as crushed material at its present pressure (compression only): V_c such that
+      // K (V_c - V) / V_c is that pressure; what it keeps is not lost.
+      double X[4][3], V;
+      block_shape(e, X);
+      const double gmax = max_gradient(X, &V);
+      const double pe = std::min(0.5 * K_c_, std::max(0.0, -(s_.sig[6 * e] + s_.sig[6 * e + 1] + s_.sig[6 * e + 2]) / 3.0));
+      if (V > 0) {
+        s_.crush[2 * e] = V / (1.0 - pe / K_c_);
+        s_.crush[2 * e + 1] = 1.5 * gmax;
+        lost_blocks -= crushed_energy(V, s_.crush[2 * e], K_c_);
+      }
+    }
     std::fill(dof_live_.begin() + static_cast<std::ptrdiff_t>(12 * e), dof_live_.begin() + static_cast<std::ptrdiff_t>(12 * e + 12), 0);
     for (std::int32_t q = elem_vs_start_[e]; q < elem_vs_start_[e + 1]; ++q) {
       const std::int32_t code = elem_vs_[q];
       if (code >= 0) {
         const std::int32_t other = m_.vs_elems[2 * code] == static_cast<std::int32_t>(e) ? m_.vs_elems[2 * code + 1]
                                                                                         : m_.vs_elems[2 * code];
-        const bool live_partner = s_.alive[other] != 0;
+        // Crushed material meets its crushed neighbours through their crack faces too.
+        const bool live_partner = s_.alive[other] != 0 || p_.crushed;
         for (int k = 0; k < 3; ++k) {
           const std::size_t p = 3 * static_cast<std::size_t>(code) + k;
           lost_springs += pair_energy(p);
@@ -1210,7 +1250,15 @@ void Solver::spring_forces() {
           double dsq[3] = {sds[p], sds[npr + p], sds[2 * npr + p]};
           double fq[3];
           ++n_scalar;
+          const bool was_intact = sbr[p] == 0;
+          const double fn_before = sfn[p];
           const SpringWork sw = semi_spring_step(sc, nq, dq, dt, sfn[p], fsq, sdn[p], dsq, sbr[p], fq);
+          if (was_intact && sbr[p] && sfn[p] == 0.0 && rate_.active()) {  // failed in tension (Eq. 16 (1))
+            const double r = rate_.rate(p, fn_before, s_.time, s_.rate_t0[p]);
+            const int bin = r < 0.1 ? 0 : r < 1 ? 1 : r < 10 ? 2 : r < 100 ? 3 : r < 1000 ? 4 : 5;
+#pragma omp atomic
+            ++fail_rates_[bin];
+          }
           for (int i = 0; i < 3; ++i) {
             sfs[i * npr + p] = fsq[i];
             sds[i * npr + p] = dsq[i];
@@ -1435,6 +1483,15 @@ Energy Solver::energy() const {
     const bool conc = e < m_.num_concrete_elems;
     en.elastic += elastic_energy(&s_.sig[6 * e], conc ? K_c_ : K_p_, conc ? G_c_ : G_p_) * elem_v0_[e];
   }
+  if (p_.crushed)
+    for (std::size_t e = 0; e < m_.num_concrete_elems; ++e) {
+      const double* cr = &s_.crush[2 * e];
+      if (s_.alive[e] || !(cr[0] > 0) || !(cr[1] > 0)) continue;
+      double X[4][3], g[4][3];
+      for (int k = 0; k < 4; ++k)
+        for (int i = 0; i < 3; ++i) X[k][i] = m_.x0[12 * e + 3 * k + i] + s_.u[12 * e + 3 * k + i];
+      en.elastic += crushed_energy(tet_gradients(X, g), cr[0], K_c_);
+    }
   for (std::size_t p = 0; p < 3 * nvs; ++p) {
     const double kn = m_.vs_kn[p / 3], ks = m_.vs_ks[p / 3];
     const double fs[3] = {s_.sp_fs[p], s_.sp_fs[3 * nvs + p], s_.sp_fs[6 * nvs + p]};

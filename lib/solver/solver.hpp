@@ -65,9 +65,13 @@ struct SolverState {
   /// values each (the penetration offset, the friction force).
   std::vector<std::int64_t> block_keys;
   std::vector<double> block_vals;
-  /// Per face (virtual surfaces, then symmetry faces): the normal strain across it at the last
-  /// update and the mean of its rate (solver/rate_strength.hpp; zeros without --rate-tension).
-  std::vector<double> face_eps, face_rate;
+  /// Per node pair (of the virtual surfaces, then of the symmetry faces): the time its tension
+  /// began (solver/rate_strength.hpp; zeros without --rate-tension).
+  std::vector<double> rate_t0;
+  /// 2 per concrete element (RunParams::crushed): the zero-pressure volume of the crushed block
+  /// and the limit of its shape function gradients (solver/crushed.hpp); 0 while intact or once
+  /// removed, a negative limit while waiting to be removed.
+  std::vector<double> crush;
 };
 
 class Solver {
@@ -114,6 +118,9 @@ class Solver {
   /// (intact pairs breaking or slipping). The vector passes do the rest; these are the numbers
   /// to watch when the run is slower than the bench (bench/changes.md, session 9).
   const std::array<std::int64_t, 2>& scalar_counts() const { return scalar_counts_; }
+  /// With --rate-tension: how many node pairs failed in tension at a face strain rate (1/s) below
+  /// 0.1, in [0.1, 1), [1, 10), [10, 100), [100, 1000) and above (this solver's steps).
+  const std::array<std::int64_t, 6>& tensile_failure_rates() const { return fail_rates_; }
 
  private:
   void element_forces();
@@ -186,6 +193,7 @@ class Solver {
   /// energy budget is then the same, bit for bit, for any thread count.
   std::vector<double> elem_block_w_, sym_block_w_, spring_block_w_;
   std::array<std::int64_t, 2> scalar_counts_{};  ///< scalar_counts()
+  std::array<std::int64_t, 6> fail_rates_{};     ///< tensile_failure_rates()
   std::vector<double> x_;             ///< 3 per node: current positions
   double K_c_, G_c_, K_p_, G_p_;
   MohrCoulomb mc_;

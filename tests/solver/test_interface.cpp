@@ -75,55 +75,66 @@ TEST(VirtualSurface, PulledApartBreaksAtTA) {
   EXPECT_GT(s.state().sp_dn[0], dn0);
 }
 
-TEST(VirtualSurface, PulledApartFastBreaksAtTATimesTheRateFactor) {
-  // The blocks' centroids lie a / 4 on either side of the face, a / 2 apart: moving apart at
-  // +-w they strain the face at 4 w / a. At 1 / s and 10 / s the face breaks at T A DIF.
-  // Rigid blocks put all the opening into the stiff springs, which reach the strength in
-  // t_f = (T A DIF / 3 kn) / 2 w; the step (t_f / 4000) and the running mean's time (t_f / 50)
-  // are scaled to it, so that the force rises by 1/4000 of the strength a step and the mean
-  // rate has settled long before.
+namespace {
+
+/// The stress at which a pair loaded from zero at the stress rate E r breaks with the rate-
+/// dependent strength (solver/rate_strength.hpp): sigma = E r t reaches T DIF(sigma / (E (t +
+/// t_min))), t_min = h / c_p of the smaller block at the face. By bisection on t.
+double dynamic_strength(double r, double h) {
   const double fc = 2.0 * kConcrete.cohesion * std::cos(kConcrete.friction_deg * M_PI / 180.0) /
                     (1.0 - std::sin(kConcrete.friction_deg * M_PI / 180.0));
   const TensileDif dif = TensileDif::for_strength(fc);
+  const double E = kConcrete.E, cp = std::sqrt(kConcrete.p_modulus() / kConcrete.density), t_min = h / cp;
+  double lo = 0, hi = 1;
+  for (int it = 0; it < 200; ++it) {
+    const double t = 0.5 * (lo + hi);
+    (E * r * t < kConcrete.tension * dif(r * t / (t + t_min)) ? lo : hi) = t;
+  }
+  return E * r * hi;
+}
+
+}  // namespace
+
+TEST(VirtualSurface, PulledApartFastBreaksAtTATimesTheRateFactor) {
+  // The blocks moving apart at +-w load each pair's tension at kn 2 w from zero: a stress rate
+  // over E of r = kn 2 w / (A / 3 E). At r = 1 / s and 10 / s the face breaks at A times the
+  // dynamic strength above (the blocks: a = 1 cm corner tets, h = 3 V / A = a). The step
+  // (t_f / 4000) is scaled to the time to failure, so that the force rises by 1/4000 of the
+  // strength a step, and the strength is updated every step.
   for (double rate : {1.0, 10.0}) {
     Model m = two_blocks();
-    const double a = 0.01, w = rate * a / 4;
-    const double F = kConcrete.tension * m.vs_area[0] * dif(rate), t_f = F / 3 / m.vs_kn[0] / (2 * w);
+    const double a3 = m.vs_area[0] / 3, w = rate * a3 * kConcrete.E / (2 * m.vs_kn[0]);
+    const double F = m.vs_area[0] * dynamic_strength(rate, 0.01), t_f = F / 3 / m.vs_kn[0] / (2 * w);
     RunParams p;
     p.beta = 0;
     p.plastic = false;
     p.rate_tension = true;
     p.rate_every = 1;
-    p.rate_time = t_f / 50;
     {
       Solver probe(m, p);
       p.dt = std::min(probe.dt(), t_f / 4000);
     }
     Solver s(m, p);
     const double va[3] = {0, 0, w};
-    double peak = 0, eps_before = 0;
+    double peak = 0;
     for (int k = 0; k < 8000 && !s.state().sp_broken[0]; ++k) {
       prescribe(s, m, va);
-      eps_before = s.state().face_eps[0];
       s.step();
       double tension = 0;
       for (int q = 0; q < 3; ++q) tension -= s.state().sp_fn[q];
       peak = std::max(peak, tension);
     }
     ASSERT_TRUE(s.state().sp_broken[0]) << "rate " << rate;
-    EXPECT_NEAR(peak / F, 1.0, 0.01) << "rate " << rate << " /s: peak " << peak << " N, T A DIF " << F << " N";
-    // The mean rate is the rate of the face's strain, which the springs' pull between the
-    // prescriptions keeps a little below the nominal 4 w / a (by 1.2 % at 1 / s).
-    const double actual = (s.state().face_eps[0] - eps_before) / s.dt();
-    EXPECT_NEAR(s.state().face_rate[0], actual, 1e-3 * actual) << "the face's mean strain rate";
-    EXPECT_NEAR(actual, rate, 0.02 * rate);
+    EXPECT_NEAR(peak / F, 1.0, 0.01) << "rate " << rate << " /s: peak " << peak << " N, dynamic strength " << F << " N";
+    EXPECT_GT(F, 1.2 * kConcrete.tension * m.vs_area[0]) << "faster than static";
+    EXPECT_EQ(s.state().rate_t0[0], 0.0) << "the tension began at the start";
   }
 }
 
 TEST(VirtualSurface, SymmetryFacePulledFastBreaksAtTATimesTheRateFactor) {
   // One block on the quarter's planes x = 0 and y = 0, moving away from x = 0 at w: its face
-  // there opens against its mirror image (by 2 w t) at a strain rate w / c_x (c_x = a / 4, its
-  // centroid's distance to the plane). Step and mean time scaled as above.
+  // there opens against its mirror image by 2 w t, loading each pair at kn 2 w. Step and
+  // updates as above.
   TetMesh mesh;
   const double a = 0.01;
   mesh.nodes = {0, 0, 0, a, 0, 0, 0, a, 0, 0, 0, a};
@@ -136,17 +147,15 @@ TEST(VirtualSurface, SymmetryFacePulledFastBreaksAtTATimesTheRateFactor) {
   for (std::size_t f = 0; f < m.num_sym(); ++f)
     if (m.sym_axis[f] == 0) fx = f;
   ASSERT_LT(fx, m.num_sym());
-  const double fc = 2.0 * kConcrete.cohesion * std::cos(kConcrete.friction_deg * M_PI / 180.0) /
-                    (1.0 - std::sin(kConcrete.friction_deg * M_PI / 180.0));
-  const double rate = 10.0, w = rate * a / 4;
-  const double F = kConcrete.tension * m.sym_area[fx] * TensileDif::for_strength(fc)(rate);
+  // The block's height over its face on x = 0 (the triangle (0,0,0), (0,a,0), (0,0,a)): 3 V / A = a.
+  const double rate = 10.0, w = rate * m.sym_area[fx] / 3 * kConcrete.E / (2 * m.sym_kn[fx]);
+  const double F = m.sym_area[fx] * dynamic_strength(rate, a);
   const double t_f = F / 3 / m.sym_kn[fx] / (2 * w);
   RunParams p;
   p.beta = 0;
   p.plastic = false;
   p.rate_tension = true;
   p.rate_every = 1;
-  p.rate_time = t_f / 50;
   {
     Solver probe(m, p);
     p.dt = std::min(probe.dt(), t_f / 4000);
@@ -164,8 +173,8 @@ TEST(VirtualSurface, SymmetryFacePulledFastBreaksAtTATimesTheRateFactor) {
     peak = std::max(peak, tension);
   }
   ASSERT_TRUE(s.state().sym_broken[3 * fx]);
-  EXPECT_NEAR(peak / F, 1.0, 0.01) << "peak " << peak << " N, T A DIF " << F << " N";
-  EXPECT_NEAR(s.state().face_rate[m.num_vs() + fx], rate, 0.01 * rate);
+  EXPECT_NEAR(peak / F, 1.0, 0.01) << "peak " << peak << " N, dynamic strength " << F << " N";
+  EXPECT_EQ(s.state().rate_t0[3 * (m.num_vs() + fx)], 0.0) << "the tension began at the start";
 }
 
 TEST(VirtualSurface, ShearedSlipsAtCAPlusFnTanPhi) {
