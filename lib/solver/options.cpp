@@ -40,8 +40,8 @@ void add_run_options(CLI::App& app, RunParams& p) {
       ->capture_default_str()->check(CLI::IsMember({"node", "face"}));
   app.add_flag("--crushed", p.crushed,
                "Eroded blocks stay as crushed material: a pressure when compressed, no tension or shear");
-  app.add_flag("--rate-tension", p.rate_tension,
-               "Virtual surfaces' tensile strength times the dynamic increase factor of their strain rate (Malvar-Ross)");
+  app.add_flag("!--static-tension", p.rate_tension,
+               "Virtual surfaces' tensile strength T itself (default: times the dynamic increase factor of the rate of their tension, Malvar-Ross)");
   app.add_option("--rate-every", p.rate_every, "Steps between updates of the pairs' tensile strength")
       ->capture_default_str()->check(CLI::Range(1, 1000));
   app.add_option("--rate-cap", p.rate_cap, "Strain rate beyond which the factor stops growing, 1/s (0: none)")

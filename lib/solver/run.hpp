@@ -26,7 +26,7 @@ struct RunSummary {
   /// The block contact (contact/block_contact.hpp) over this part: "builds=... mean_candidates=...
   /// max_active=... max_penetration_m=... search_s=... narrow_s=... forces_s=...".
   std::string block_contact;
-  /// With --rate-tension: node pairs failed in tension by the face's strain rate, 1/s
+  /// Unless --static-tension: node pairs failed in tension by the rate of their tension, 1/s
   /// (Solver::tensile_failure_rates), "<0.1:n 0.1-1:n ...".
   std::string tensile_failure_rates;
 };

@@ -39,9 +39,9 @@ struct RunParams {
   bool rigid_projectile = false; ///< the projectile as a rigid body (translation along z only)
   bool plastic = true;            ///< concrete elements Mohr-Coulomb (false: elastic)
   bool breakable = true;          ///< virtual-surface springs may fail (false: unbreakable)
-  /// The virtual surfaces' tensile strength rises with their strain rate (Eq. 16's T(t);
-  /// solver/rate_strength.hpp, material/dynamic_increase.hpp).
-  bool rate_tension = false;
+  /// The virtual surfaces' tensile strength rises with the rate of their tension (Eq. 16's T(t);
+  /// solver/rate_strength.hpp, material/dynamic_increase.hpp; docs/model.md gives the reason).
+  bool rate_tension = true;
   /// An eroded block stays as crushed material: no tension, no shear, a pressure when compressed
   /// (solver/crushed.hpp); its pairs stay as crack faces in contact. false: its nodes are particles.
   bool crushed = false;

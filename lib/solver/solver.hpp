@@ -66,7 +66,7 @@ struct SolverState {
   std::vector<std::int64_t> block_keys;
   std::vector<double> block_vals;
   /// Per node pair (of the virtual surfaces, then of the symmetry faces): the time its tension
-  /// began (solver/rate_strength.hpp; zeros without --rate-tension).
+  /// began (solver/rate_strength.hpp; zeros with --static-tension).
   std::vector<double> rate_t0;
   /// 2 per concrete element (RunParams::crushed): the zero-pressure volume of the crushed block
   /// and the limit of its shape function gradients (solver/crushed.hpp); 0 while intact or once
@@ -118,7 +118,7 @@ class Solver {
   /// (intact pairs breaking or slipping). The vector passes do the rest; these are the numbers
   /// to watch when the run is slower than the bench (bench/changes.md, session 9).
   const std::array<std::int64_t, 2>& scalar_counts() const { return scalar_counts_; }
-  /// With --rate-tension: how many node pairs failed in tension at a face strain rate (1/s) below
+  /// Unless --static-tension: how many node pairs failed in tension at a rate (1/s) below
   /// 0.1, in [0.1, 1), [1, 10), [10, 100), [100, 1000) and above (this solver's steps).
   const std::array<std::int64_t, 6>& tensile_failure_rates() const { return fail_rates_; }
 

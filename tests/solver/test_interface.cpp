@@ -48,6 +48,7 @@ TEST(VirtualSurface, PulledApartBreaksAtTA) {
   RunParams p;
   p.beta = 0;
   p.plastic = false;
+  p.rate_tension = false;  // the static strength (the rate-dependent one: below)
   Solver s(m, p);
   const double A = m.vs_area[0], TA = kConcrete.tension * A;
   // 2000 steps to failure: the force rises by TA/2000 a step.
