@@ -16,3 +16,9 @@ add_executable(cdem-reuse cdem-reuse.cpp)
 target_link_libraries(cdem-reuse PRIVATE cdem)
 target_compile_options(cdem-reuse PRIVATE -Wall -Wextra)
 set_target_properties(cdem-reuse PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# cdem-boxes: the block contact's grid broad phase against CGAL's box_intersection_d on a run's
+# state (the measurement behind the grid, docs/model.md).
+add_executable(cdem-boxes cdem-boxes.cpp)
+target_link_libraries(cdem-boxes PRIVATE cdem)
+target_compile_options(cdem-boxes PRIVATE -Wall -Wextra)
+set_target_properties(cdem-boxes PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
