@@ -41,11 +41,11 @@ int main(int argc, char** argv) {
                    s.stop_reason.c_str(), s.time, static_cast<long long>(s.steps), s.wall_seconds, s.grind_ns);
     std::printf("stop: %s\nsteps: %lld\ntime_s: %.6e\ndt_s: %.6e\ndepth_mm: %.3f\nmax_depth_mm: %.3f\n"
                 "energy_error: %.4e\nbroken_springs: %lld\ncrack_faces: %lld\neroded_elements: %lld\n"
-                "wall_s: %.3f\ngrind_ns: %.2f\ngrind_phases_ns: %s\nscalar_paths_per_step: %s\nblock_contact: %s\n",
+                "wall_s: %.3f\ngrind_ns: %.2f\ngrind_phases_ns: %s\nscalar_paths_per_step: %s\nblock_contact: %s\ntensile_failure_rates_per_s: %s\n",
                 s.stop_reason.c_str(), static_cast<long long>(s.steps), s.time, s.dt, 1e3 * s.depth,
                 1e3 * s.max_depth, s.energy_error, static_cast<long long>(s.broken_springs),
                 static_cast<long long>(s.crack_faces), static_cast<long long>(s.eroded), s.wall_seconds,
-                s.grind_ns, s.phases.c_str(), s.scalar_paths.c_str(), s.block_contact.c_str());
+                s.grind_ns, s.phases.c_str(), s.scalar_paths.c_str(), s.block_contact.c_str(), s.tensile_failure_rates.c_str());
     return 0;
   });
 }
