@@ -57,6 +57,32 @@ void record_row(const Solver& s, Recorder& r) {
   r.history.insert(r.history.end(), row, row + kCols);
 }
 
+/// The energy watchdog: a run whose energy balance is out by more than max_energy_error of the
+/// impact energy has created energy that no physics here can (a step beyond the stable one, a
+/// blow-up that erosion would otherwise remove element by element), so it stops as unstable,
+/// naming the fastest node, where the energy shows.
+void check_energy(const Solver& s, const Recorder& r, const RunParams& p) {
+  if (p.max_energy_error <= 0 || r.history.empty()) return;
+  const double err = r.history[r.history.size() - kCols + 11];
+  if (std::isfinite(err) && std::abs(err) <= p.max_energy_error) return;
+  const std::vector<double>& v = s.state().v;
+  std::size_t fast = 0;
+  double v2max = -1;
+  for (std::size_t i = 0; 3 * i + 2 < v.size(); ++i) {
+    const double v2 = v[3 * i] * v[3 * i] + v[3 * i + 1] * v[3 * i + 1] + v[3 * i + 2] * v[3 * i + 2];
+    if (!(v2 <= v2max)) {
+      v2max = v2;
+      fast = i;
+      if (!std::isfinite(v2)) break;
+    }
+  }
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "energy balance out by %.3g of the impact energy (bound %.3g, --max-energy-error); fastest node %zu at %.3g m/s; at t = %.4e s, step %lld",
+                err, p.max_energy_error, fast, std::sqrt(v2max), s.state().time, static_cast<long long>(s.state().step));
+  throw UnstableError(buf);
+}
+
 void record_frame(const Solver& s, Recorder& r) {
   r.frame_time.push_back(s.state().time);
   r.frame_step.push_back(s.state().step);
@@ -307,7 +333,10 @@ RunSummary run_model(const Model& model, const RunParams& params, const std::str
         break;
       }
       solver.step();
-      if (st.step % params.history_every == 0) record_row(solver, rec);
+      if (st.step % params.history_every == 0) {
+        record_row(solver, rec);
+        check_energy(solver, rec, params);
+      }
       if (params.frame_interval > 0 && st.time >= rec.next_frame) {
         record_frame(solver, rec);
         while (rec.next_frame <= st.time) rec.next_frame += params.frame_interval;
@@ -331,6 +360,8 @@ RunSummary run_model(const Model& model, const RunParams& params, const std::str
     }
   } catch (const UnstableError&) {
     progress.finish();
+    // The last state as a frame, for a post-mortem.
+    if (rec.frame_step.empty() || rec.frame_step.back() != solver.state().step) record_frame(solver, rec);
     sum.stop_reason = "unstable";
     sum.steps = solver.state().step;
     sum.time = solver.state().time;

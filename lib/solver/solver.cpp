@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <cstdio>
 #include <cstring>
 #include <limits>
@@ -504,7 +505,24 @@ Solver::Solver(const Model& model, const RunParams& params) : m_(model), p_(para
       if (m_.elem_nodes[4 * e + k] != static_cast<std::int32_t>(4 * e + k))
         throw InputError("model: concrete element " + std::to_string(e) +
                          " does not own its block nodes (rebuild the model with cdem-build)");
-  require(p_.beta >= 0 && p_.alpha >= 0, "damping coefficients must not be negative");
+  {
+    // A NaN would fail the range checks below with a misleading reason, or pass the options that
+    // have none, and an infinity makes a run meaningless or one that never advances: every number
+    // a run takes must be finite first.
+    const std::pair<const char*, double> numbers[] = {
+        {"--end-time", p_.end_time}, {"--dt-safety", p_.dt_safety}, {"--dt", p_.dt},
+        {"--alpha", p_.alpha}, {"--beta", p_.beta}, {"--proj-beta", p_.proj_beta},
+        {"--gamma-f", p_.gamma_f}, {"--eps-f", p_.eps_f}, {"--erosion-strain", p_.erosion_strain},
+        {"--contact-factor", p_.contact_factor}, {"--contact-tolerance", p_.contact_tolerance},
+        {"--contact-friction", p_.contact_friction}, {"--contact-beta", p_.contact_beta},
+        {"--contact-damping-ratio", p_.contact_damping_ratio}, {"--rest-velocity", p_.rest_velocity},
+        {"--rate-cap", p_.rate_cap}, {"--max-energy-error", p_.max_energy_error},
+        {"--frame-interval", p_.frame_interval}};
+    for (const auto& [name, value] : numbers)
+      require(std::isfinite(value), std::string(name) + " must be a finite number");
+  }
+  require(p_.beta >= 0 && p_.alpha >= 0 && p_.proj_beta >= 0, "damping coefficients must not be negative");
+  require(p_.max_energy_error >= 0, "--max-energy-error must not be negative (0: never stop on it)");
   require(p_.dt_safety > 0 && p_.dt_safety <= 1, "time-step safety factor must lie in (0, 1]");
   require(p_.end_time > 0, "end time must be positive");
   require(p_.erosion_strain >= 0, "erosion strain must not be negative");

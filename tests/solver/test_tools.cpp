@@ -2,6 +2,8 @@
 // run equal to an uninterrupted one bit for bit, and bad input answered with exit status 2.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "../common/tool_runner.hpp"
 #include "io/h5.hpp"
 #include "io/schema.hpp"
@@ -15,6 +17,12 @@ namespace {
 
 // A tiny mesh file: concrete block and a steel block above it.
 std::string write_tiny_mesh(const test::ScratchDir& dir) { return test::write_tiny_impact_mesh(dir / "mesh.h5"); }
+
+std::string sci(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6e", x);
+  return b;
+}
 
 }  // namespace
 
@@ -67,6 +75,36 @@ TEST(SolverTools, UnstableRunExitsThreeAndKeepsHistory) {
   EXPECT_GE(f.shape("/history/data").at(0), 1u);
 }
 
+// With erosion on (the default), elements that blow up are eroded one by one and no inverted
+// element or non-finite displacement need ever show; the energy the blow-up creates does. Steps
+// of 5, 10 and 50 times the stable one must each stop with exit 3 and say why.
+TEST(SolverTools, OverLargeStepStopsOnTheEnergyBalance) {
+  test::ScratchDir dir("solver-overlarge-dt");
+  std::string mesh = write_tiny_mesh(dir);
+  ASSERT_EQ(run(tool("cdem-build") + " " + mesh + " --velocity 300 -o " + (dir / "model.h5")).status, 0);
+  auto probe = run(tool("cdem-run") + " " + (dir / "model.h5") + " --max-steps 1 --quiet -o " + (dir / "probe.h5"));
+  ASSERT_EQ(probe.status, 0) << probe.err;
+  const std::size_t at = probe.out.find("dt_s: ");
+  ASSERT_NE(at, std::string::npos) << probe.out;
+  const double dt_stable = 2 * std::stod(probe.out.substr(at + 6));  // the default takes half of it
+  for (double k : {5.0, 10.0, 50.0}) {
+    const double dt = k * dt_stable;
+    const std::string out = dir / ("run-" + std::to_string(static_cast<int>(k)) + ".h5");
+    auto r = run(tool("cdem-run") + " " + (dir / "model.h5") + " --dt " + sci(dt) + " --end-time " +
+                 sci(5000 * dt) + " --history-every 10 --quiet -o " + out);
+    EXPECT_EQ(r.status, 3) << k << " x the stable step\n" << r.err;
+    EXPECT_EQ(test::count_lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("unstable"), std::string::npos) << r.err;
+    ASSERT_TRUE(std::filesystem::exists(out)) << "the run so far is kept for a post-mortem";
+    h5::File f = h5::File::open(out);
+    EXPECT_EQ(f.attr_string("/summary", "status"), "unstable");
+  }
+  // At the stable step's default fraction the same run is not stopped.
+  auto ok = run(tool("cdem-run") + " " + (dir / "model.h5") + " --end-time " + sci(2000 * dt_stable) +
+                " --history-every 10 --quiet -o " + (dir / "ok.h5"));
+  EXPECT_EQ(ok.status, 0) << ok.err;
+}
+
 TEST(SolverTools, BadInput) {
   test::ScratchDir dir("solver-bad");
   std::string mesh = write_tiny_mesh(dir);
@@ -93,7 +131,9 @@ TEST(SolverTools, BadInput) {
   ASSERT_EQ(run(tool("cdem-build") + " " + mesh + " --velocity 300 -o " + (dir / "model.h5")).status, 0);
   int n = 0;
   for (const char* opt : {"--threads -1", "--threads 100000", "--dt -1e-9", "--frame-interval -1e-5", "--checkpoint-every -1",
-                          "--max-steps=-5", "--rest-velocity -1", "--history-every 0", "--dt-safety 1.5"}) {
+                          "--max-steps=-5", "--rest-velocity -1", "--history-every 0", "--dt-safety 1.5",
+                          "--contact-beta nan", "--beta inf", "--proj-beta -1", "--end-time inf --end-time 1e-6",
+                          "--max-energy-error -1", "--max-energy-error nan"}) {
     const std::string out = dir / ("bad-option-" + std::to_string(n++) + ".h5");
     auto b = run(tool("cdem-run") + " " + (dir / "model.h5") + " " + opt + " --end-time 1e-6 -o " + out);
     EXPECT_EQ(b.status, 2) << opt << "\n" << b.err;
