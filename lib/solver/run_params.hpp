@@ -52,8 +52,9 @@ struct RunParams {
   int rate_every = 20;            ///< steps between updates of the pairs' tensile strength
   double rate_cap = 0.0;          ///< 1/s, the factor stops growing beyond this rate (0: never)
   /// The run stops as unstable (exit 3) once the energy balance is out by more than this
-  /// fraction of the impact energy (0: never). The cases stay within 2 %, a step 5 times the
-  /// stable one creates 27 times the impact energy (docs/model.md, "Stop criterion and output").
+  /// fraction of the impact energy (0: never). The cases stay within 2 %; a step 5 or 10 times the
+  /// stable one creates many times the impact energy within ten steps (docs/model.md, "Stop
+  /// criterion and output").
   double max_energy_error = 0.5;
   std::int64_t history_every = 100;   ///< steps between history rows
   double frame_interval = 5e-5;       ///< s between displacement frames (0: only the last)
