@@ -50,7 +50,7 @@ void add_run_options(CLI::App& app, RunParams& p) {
                "Equal thread shares of every phase (default: each phase's shares follow the threads' measured speed)");
   app.add_option("--max-energy-error", p.max_energy_error,
                  "Stop as unstable (exit 3) when the energy balance is out by more than this fraction of the impact energy (0: never)")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str();
   app.add_option("--history-every", p.history_every, "Steps between history rows")->capture_default_str();
   app.add_option("--frame-interval", p.frame_interval, "Time between displacement frames, s (0: only the last)")->capture_default_str();
   app.add_option("--checkpoint-every", p.checkpoint_every, "Steps between checkpoints (0: none)")->capture_default_str();

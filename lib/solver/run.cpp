@@ -36,7 +36,8 @@ struct Recorder {
   double max_depth = 0, max_error = 0;
 };
 
-void record_row(const Solver& s, Recorder& r) {
+/// Appends a history row; returns its energy balance error.
+double record_row(const Solver& s, Recorder& r) {
   Energy e = s.energy();
   const double e0 = s.initial_kinetic();
   const double err = e0 > 0 ? (e.total() - e0) / e0 : 0.0;
@@ -55,15 +56,15 @@ void record_row(const Solver& s, Recorder& r) {
                              static_cast<double>(s.block_contact().active()),
                              s.block_contact().max_penetration(), e.erosion};
   r.history.insert(r.history.end(), row, row + kCols);
+  return err;
 }
 
 /// The energy watchdog: a run whose energy balance is out by more than max_energy_error of the
 /// impact energy has created energy that no physics here can (a step beyond the stable one, a
 /// blow-up that erosion would otherwise remove element by element), so it stops as unstable,
 /// naming the fastest node, where the energy shows.
-void check_energy(const Solver& s, const Recorder& r, const RunParams& p) {
-  if (p.max_energy_error <= 0 || r.history.empty()) return;
-  const double err = r.history[r.history.size() - kCols + 11];
+void check_energy(const Solver& s, double err, const RunParams& p) {
+  if (p.max_energy_error <= 0) return;
   if (std::isfinite(err) && std::abs(err) <= p.max_energy_error) return;
   const std::vector<double>& v = s.state().v;
   std::size_t fast = 0;
@@ -333,10 +334,7 @@ RunSummary run_model(const Model& model, const RunParams& params, const std::str
         break;
       }
       solver.step();
-      if (st.step % params.history_every == 0) {
-        record_row(solver, rec);
-        check_energy(solver, rec, params);
-      }
+      if (st.step % params.history_every == 0) check_energy(solver, record_row(solver, rec), params);
       if (params.frame_interval > 0 && st.time >= rec.next_frame) {
         record_frame(solver, rec);
         while (rec.next_frame <= st.time) rec.next_frame += params.frame_interval;

@@ -132,7 +132,7 @@ TEST(SolverTools, BadInput) {
   int n = 0;
   for (const char* opt : {"--threads -1", "--threads 100000", "--dt -1e-9", "--frame-interval -1e-5", "--checkpoint-every -1",
                           "--max-steps=-5", "--rest-velocity -1", "--history-every 0", "--dt-safety 1.5",
-                          "--contact-beta nan", "--beta inf", "--proj-beta -1", "--end-time inf --end-time 1e-6",
+                          "--contact-beta nan", "--beta inf", "--proj-beta -1", "--rest-velocity inf",
                           "--max-energy-error -1", "--max-energy-error nan"}) {
     const std::string out = dir / ("bad-option-" + std::to_string(n++) + ".h5");
     auto b = run(tool("cdem-run") + " " + (dir / "model.h5") + " " + opt + " --end-time 1e-6 -o " + out);
